@@ -1,0 +1,99 @@
+"""Shared timing helpers for ``benchmarks/bench_*.py`` (run with ``make bench``).
+
+Every benchmark module defines ``run(quick: bool) -> list[dict]``.  Rows are either simulation
+rows (``kind="simulation"``: model, states, steps, compile_s, warm_s, rtf, batch, batch_steps_per_s)
+or metric rows (``kind="metric"``: benchmark, metric, value, unit, target).
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any
+
+import jax
+import numpy as np
+
+
+def block(tree: Any) -> Any:
+    """Wait for all arrays of ``tree`` (JAX dispatch is asynchronous)."""
+    return jax.block_until_ready(tree)
+
+
+def best_time(fn: Callable[[], Any], *, repeat: int = 5, min_time: float = 0.2) -> float:
+    """Best-of-``repeat`` wall time [s] of ``fn()``, each timing looping to at least ``min_time``."""
+    times = []
+    for _ in range(repeat):
+        n = 0
+        t0 = time.perf_counter()
+        while True:
+            block(fn())
+            n += 1
+            el = time.perf_counter() - t0
+            if el >= min_time:
+                break
+        times.append(el / n)
+    return min(times)
+
+
+def compile_time(fn: Callable[[], Any]) -> float:
+    t0 = time.perf_counter()
+    block(fn())
+    return time.perf_counter() - t0
+
+
+def simulation_row(
+    *,
+    model: str,
+    states: int,
+    steps: int,
+    t_sim: float,
+    single: Callable[[], Any],
+    batch: Callable[[], Any] | None = None,
+    batch_size: int = 0,
+    target_rtf: float | None = None,
+    target_batch: float | None = None,
+) -> dict[str, Any]:
+    """Time a single run (compile + warm) and optionally a batch; returns a simulation row."""
+    c = compile_time(single)
+    warm = best_time(single)
+    row: dict[str, Any] = {
+        "kind": "simulation",
+        "model": model,
+        "states": states,
+        "steps": steps,
+        "compile_s": c,
+        "warm_s": warm,
+        "rtf": t_sim / warm,
+        "target_rtf": target_rtf,
+        "batch": batch_size,
+        "batch_steps_per_s": None,
+        "target_batch": target_batch,
+    }
+    if batch is not None:
+        compile_time(batch)
+        wb = best_time(batch, repeat=3, min_time=0.0)
+        row["batch_steps_per_s"] = batch_size * steps / wb
+    return row
+
+
+def metric_row(
+    benchmark: str, metric: str, value: float, unit: str, target: str = ""
+) -> dict[str, Any]:
+    return {
+        "kind": "metric",
+        "benchmark": benchmark,
+        "metric": metric,
+        "value": float(value),
+        "unit": unit,
+        "target": target,
+    }
+
+
+def median(xs: list[float]) -> float:
+    return float(statistics.median(xs))
+
+
+def rng(seed: int = 0) -> np.random.Generator:
+    return np.random.default_rng(seed)

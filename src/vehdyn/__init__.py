@@ -1,0 +1,44 @@
+"""vehdyn: road-vehicle dynamics in JAX (float64), after G. Rill, *Vehicle Dynamics* (2003).
+
+Importing :mod:`vehdyn` enables JAX's 64-bit mode deliberately (see ``docs/architecture.md``):
+every array the package creates is float64.
+"""
+
+from vehdyn.core import precision as _precision  # noqa: F401  (enables float64 first)
+from vehdyn.core.errors import (
+    ConfigError,
+    ParameterError,
+    SimulationError,
+    VehdynError,
+)
+from vehdyn.core.inputs import ConstantInput, FunctionInput, StepInput, TableInput
+from vehdyn.core.model import Model
+from vehdyn.core.params import param, parameters, stack_params, vary
+from vehdyn.core.result import SimResult
+from vehdyn.core.signals import Signal, SignalLayout
+from vehdyn.core.simulate import make_simulator, simulate, simulate_batch
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ConfigError",
+    "ConstantInput",
+    "FunctionInput",
+    "Model",
+    "ParameterError",
+    "Signal",
+    "SignalLayout",
+    "SimResult",
+    "SimulationError",
+    "StepInput",
+    "TableInput",
+    "VehdynError",
+    "__version__",
+    "make_simulator",
+    "param",
+    "parameters",
+    "simulate",
+    "simulate_batch",
+    "stack_params",
+    "vary",
+]

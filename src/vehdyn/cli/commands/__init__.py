@@ -1,0 +1,1 @@
+"""Sub-command modules of ``vehdyn`` (discovered by :mod:`vehdyn.cli.main`)."""

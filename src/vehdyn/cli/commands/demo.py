@@ -1,0 +1,36 @@
+"""``vehdyn demo``: run the built-in demo set."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from vehdyn.cli.progress import status
+from vehdyn.demos import run_demos
+from vehdyn.io.paths import prepare_output_dir
+
+NAME = "demo"
+HELP = "run the built-in demos (results, plots and summaries into --out)"
+
+
+def configure(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--out", type=Path, default=Path("vehdyn-demo"), help="output folder (default: %(default)s)"
+    )
+    p.add_argument(
+        "--overwrite", action="store_true", help="write into an existing non-empty folder"
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    out = prepare_output_dir(args.out, overwrite=args.overwrite)
+    with status("vehdyn demo") as update:
+        summaries = run_demos(out, progress=update)
+    lines = []
+    for name, summary in summaries.items():
+        lines.append(f"[{name}]")
+        lines.extend(f"  {s}" for s in summary)
+    (out / "summary.txt").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    print(f"demo outputs written to {out}")
+    return 0

@@ -1,0 +1,56 @@
+"""Fixed-step one-step methods for ``dx/dt = f(t, x)``.
+
+Each stepper maps ``(f, t, x, h) -> x_next`` and is pure JAX; :mod:`vehdyn.core.simulate` runs them
+inside ``jax.lax.scan``.
+
+* ``"rk4"`` -- classical explicit Runge-Kutta, order 4.
+* ``"euler"`` -- explicit Euler, order 1 (for tests and teaching).
+* ``"semi_implicit_euler"`` -- linearly implicit (Rosenbrock-Euler) method, order 1:
+  ``x_next = x + h (I - h J)^-1 f(t, x)`` with the Jacobian ``J = df/dx`` from ``jax.jacfwd``.
+  It is L-stable for linear problems, so stiff parts (tire deflection states, stiff springs)
+  stay stable at steps far above their time constants.  Costs one Jacobian and one LU solve per
+  step: worth it from a few tens of states up only if the model is stiff.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+
+__all__ = ["STEPPERS", "euler_step", "rk4_step", "semi_implicit_euler_step"]
+
+F = Callable[[Any, Any], Any]
+
+
+def rk4_step(f: F, t: Any, x: Any, h: Any) -> Any:
+    """Classical Runge-Kutta step (order 4)."""
+    k1 = f(t, x)
+    k2 = f(t + 0.5 * h, x + 0.5 * h * k1)
+    k3 = f(t + 0.5 * h, x + 0.5 * h * k2)
+    k4 = f(t + h, x + h * k3)
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def euler_step(f: F, t: Any, x: Any, h: Any) -> Any:
+    """Explicit Euler step (order 1)."""
+    return x + h * f(t, x)
+
+
+def semi_implicit_euler_step(f: F, t: Any, x: Any, h: Any) -> Any:
+    """Linearly implicit Euler step (order 1, L-stable on linear problems)."""
+    fx = f(t, x)
+    jac = jax.jacfwd(lambda y: f(t, y))(x)
+    n = x.shape[0]
+    lhs = jnp.eye(n, dtype=x.dtype) - h * jac
+    return x + jnp.linalg.solve(lhs, h * fx)
+
+
+STEPPERS: dict[str, tuple[Callable[[F, Any, Any, Any], Any], int]] = {
+    "rk4": (rk4_step, 4),
+    "euler": (euler_step, 1),
+    "semi_implicit_euler": (semi_implicit_euler_step, 1),
+}
+"""Name -> (stepper, order of accuracy)."""

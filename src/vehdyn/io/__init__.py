@@ -1,0 +1,1 @@
+"""Edge layer: file formats (YAML configs, result files, output folders)."""

@@ -1,0 +1,1 @@
+"""Edge layer: matplotlib figures.  Always imported lazily; uses the Agg backend when headless."""
