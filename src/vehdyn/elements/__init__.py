@@ -1,0 +1,33 @@
+"""Force-element library: force laws separate from their line of action.
+
+Every element is a validated ``@parameters`` set with ``force(u, v, s)`` (and ``state_rate`` for
+elements with internal dynamics); ``u > 0`` is compression, ``F > 0`` pushes the ends apart
+(``docs/elements.md``).
+"""
+
+from vehdyn.elements.base import ForceElement
+from vehdyn.elements.dampers import (
+    DigressiveDamper,
+    DryFriction,
+    LinearDamper,
+    MountedDamper,
+    digressive_force,
+)
+from vehdyn.elements.hydromount import HydroMount, clearance_force, notes_hydromount
+from vehdyn.elements.springs import BumpStop, LinearSpring, ProgressiveSpring, progressive_force
+
+__all__ = [
+    "BumpStop",
+    "DigressiveDamper",
+    "DryFriction",
+    "ForceElement",
+    "HydroMount",
+    "LinearDamper",
+    "LinearSpring",
+    "MountedDamper",
+    "ProgressiveSpring",
+    "clearance_force",
+    "digressive_force",
+    "notes_hydromount",
+    "progressive_force",
+]
