@@ -191,8 +191,9 @@ def optimise(
         inside.
     v_F, t_end, dt
         Speed [m/s], end time and RK4 step [s].  ``dt = 1 ms`` resolves the wheel mode
-        (10 Hz) with ``omega dt = 0.06``; the criteria agree with ``dt = 0.5 ms`` to about
-        1e-7 relative (tested), so the optimiser uses the cheaper step.
+        (10 Hz) with ``omega dt = 0.06``; the criteria agree with ``dt = 0.5 ms`` to 1e-7
+        (linear) ... 1e-5 (kinked digressive damper) relative (tested), so the optimiser uses
+        the cheaper step.
     method
         ``"L-BFGS-B"`` (gradient by automatic differentiation through the simulation) or a
         derivative-free SciPy method (``"Powell"``, ``"Nelder-Mead"``) for cross-checks.

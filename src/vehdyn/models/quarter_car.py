@@ -218,32 +218,49 @@ OUTPUTS = SignalLayout.of(
 
 
 def _forces(x: Any, u: Any, p: QuarterCarParams) -> dict[str, Any]:
+    """Suspension and tire forces; ``*_dyn`` are the parts beyond the static loads.
+
+    The equations are evaluated in the dynamic parts (spring force minus preload ``M g``, wheel
+    load minus ``(M + m) g``) so that the static equilibrium ``x = 0`` is exact in floating point
+    (no drift on a flat road).
+    """
     s, r = STATES.unpack(x), ROAD.unpack(u)
     travel = s.z_W - s.z_B
     rate = s.v_W - s.v_B
-    F_S = p.spring_force(travel)
+    F_S_dyn = progressive_force(travel, p.F_R, p.x_R, p.p5)
     F_D = p.damper_force(rate)
-    F_z = jnp.maximum(p.static_wheel_load + p.c_T * (r.z_R - s.z_W), 0.0)
-    return {"x_S": travel, "v_S": rate, "F_S": F_S, "F_D": F_D, "F_z": F_z}
+    F_zS = p.static_wheel_load
+    F_z = jnp.maximum(F_zS + p.c_T * (r.z_R - s.z_W), 0.0)  # lift-off: F_z >= 0, Eq. (5.28)
+    return {
+        "x_S": travel,
+        "v_S": rate,
+        "F_S": p.M * p.g + F_S_dyn,
+        "F_D": F_D,
+        "F_z": F_z,
+        "F_dyn": F_S_dyn + F_D,
+        "F_zD": F_z - F_zS,
+    }
 
 
 def rhs(t: Any, x: Any, u: Any, p: QuarterCarParams) -> Any:
-    """Eq. (5.27): ``M z_B'' = F - M g``, ``m z_W'' = F_z - F - m g``."""
+    """Eq. (5.27): ``M z_B'' = F - M g``, ``m z_W'' = F_z - F - m g``.
+
+    With ``F = M g + F_dyn`` and ``F_z = (M + m) g + F_zD``: ``M z_B'' = F_dyn``,
+    ``m z_W'' = F_zD - F_dyn``.
+    """
     s = STATES.unpack(x)
     f = _forces(x, u, p)
-    F = f["F_S"] + f["F_D"]
     return STATES.pack(
         z_B=s.v_B,
-        v_B=F / p.M - p.g,
+        v_B=f["F_dyn"] / p.M,
         z_W=s.v_W,
-        v_W=(f["F_z"] - F) / p.m - p.g,
+        v_W=(f["F_zD"] - f["F_dyn"]) / p.m,
     )
 
 
 def outputs(t: Any, x: Any, u: Any, p: QuarterCarParams) -> dict[str, Any]:
     f = _forces(x, u, p)
-    f["a_B"] = (f["F_S"] + f["F_D"]) / p.M - p.g
-    f["F_zD"] = f["F_z"] - p.static_wheel_load
+    f["a_B"] = f.pop("F_dyn") / p.M
     return f
 
 
