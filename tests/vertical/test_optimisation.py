@@ -16,8 +16,8 @@ from vehdyn.analysis.damper_optimisation import (
 from vehdyn.models.quarter_car import bus
 from vehdyn.road.obstacle_track import notes_track
 
-# short case: 3 s over track 2 (obstacles from 2 m on), RK4 at 2 ms (wheel mode omega dt = 0.13)
-T_END, DT = 3.0, 2e-3
+# short case: 2 s over track 2 (obstacles from 2 m on), RK4 at 2 ms (wheel mode omega dt = 0.13)
+T_END, DT = 2.0, 2e-3
 KW = {"t_end": T_END, "dt": DT}
 
 

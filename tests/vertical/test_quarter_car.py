@@ -157,9 +157,9 @@ def test_track_is_reproducible_and_smooth():
     s = np.linspace(0.1, 99.0, 997)
     np.testing.assert_allclose(jax.vmap(jax.grad(a.z))(s), a.dz_ds(s), atol=1e-14)
     ends = np.concatenate([a.s_start, a.s_start + a.L])
-    for e in ends[:10]:
-        assert abs(float(a.z(e + 1e-9)) - float(a.z(e - 1e-9))) < 1e-9
-        assert abs(float(a.dz_ds(e + 1e-9)) - float(a.dz_ds(e - 1e-9))) < 1e-6
+    e = 1e-9
+    assert np.max(np.abs(np.asarray(a.z(ends + e)) - np.asarray(a.z(ends - e)))) < 1e-9
+    assert np.max(np.abs(np.asarray(a.dz_ds(ends + e)) - np.asarray(a.dz_ds(ends - e)))) < 1e-6
 
 
 def test_track_bad_input():
