@@ -87,11 +87,18 @@ class TableInput(InputSource):
     values: Any
 
     def __post_init__(self) -> None:
-        t = self.t
-        if isinstance(t, jax.core.Tracer):
+        if any(isinstance(a, jax.core.Tracer) for a in (self.t, self.values)):
             return
-        t_np = np.asarray(t, dtype=np.float64)
-        v_np = np.asarray(self.values, dtype=np.float64)
+        if isinstance(self.t, jax.Array) and isinstance(self.values, jax.Array):
+            t_np, v_np = np.asarray(self.t), np.asarray(self.values)
+        else:
+            try:
+                t_np = np.asarray(self.t, dtype=np.float64)
+                v_np = np.asarray(self.values, dtype=np.float64)
+            except (TypeError, ValueError):
+                raise SimulationError("TableInput: expected numeric arrays t and values") from None
+            object.__setattr__(self, "t", t_np)
+            object.__setattr__(self, "values", v_np)
         if t_np.ndim != 1 or t_np.size < 2:
             raise SimulationError(
                 f"TableInput.t: expected a 1-D array of >= 2 times, got shape {t_np.shape}"

@@ -95,10 +95,16 @@ def _allowed(cls: type, loc: tuple[Any, ...]) -> list[str]:
 
 
 def _format_error(cls: type, err: pydantic.ValidationError, source: str) -> ConfigError:
-    e = err.errors()[0]
-    loc = tuple(x for x in e["loc"] if not (isinstance(x, str) and x in ("float", "list[any]")))
+    def clean(loc: tuple[Any, ...]) -> tuple[Any, ...]:
+        # drop pydantic's union-member tags ('constrained-float', 'list[any]', ...)
+        return tuple(x for x in loc if not (isinstance(x, str) and not x.isidentifier()))
+
+    errors = err.errors()
+    e = errors[0]
+    loc = clean(e["loc"])
     path = ".".join(str(x) for x in loc)
-    more = f" (+{len(err.errors()) - 1} more errors)" if len(err.errors()) > 1 else ""
+    n_paths = len({clean(x["loc"]) for x in errors})
+    more = f" (+{n_paths - 1} more errors)" if n_paths > 1 else ""
     if e["type"] == "extra_forbidden":
         allowed = ", ".join(_allowed(cls, loc))
         return ConfigError(f"{source}: unknown key {path!r}; allowed keys: {allowed}{more}")

@@ -1,0 +1,69 @@
+"""Measured convergence orders and stiff stability of the fixed-step methods."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.core.models import DECAY, OSCILLATOR, DecayParams, OscParams
+from vehdyn import simulate
+
+
+def _osc_exact(t: np.ndarray, omega: float) -> np.ndarray:
+    return np.cos(omega * t)
+
+
+def _order_rk4_oscillator(dts: list[float]) -> float:
+    p = OscParams(m=1.0, c=4.0 * np.pi**2, d=0.0)  # omega = 2 pi: one period per second
+    errs = []
+    for dt in dts:
+        res = simulate(OSCILLATOR, p, {"z": 1.0, "v": 0.0}, {"F": 0.0}, t_end=1.0, dt=dt)
+        # max error over the run: the phase error (order 4) dominates; the end point alone sits
+        # on a peak of cos where the phase error cancels to first order
+        errs.append(np.max(np.abs(np.asarray(res["z"]) - _osc_exact(np.asarray(res.t), 2 * np.pi))))
+    slopes = np.diff(np.log(errs)) / np.diff(np.log(dts))
+    return float(np.mean(slopes))
+
+
+def test_rk4_is_fourth_order() -> None:
+    # dt small enough for the asymptotic range, large enough to stay above round-off (~1e-13)
+    order = _order_rk4_oscillator([1 / 50, 1 / 100, 1 / 200, 1 / 400])
+    assert abs(order - 4.0) < 0.2
+
+
+def _order_method(method: str, dts: list[float]) -> float:
+    p = DecayParams(lam=-2.0)
+    errs = []
+    for dt in dts:
+        res = simulate(DECAY, p, [1.0], None, t_end=1.0, dt=dt, method=method)
+        errs.append(abs(float(res["y"][-1]) - np.exp(-2.0)))
+    return float(np.mean(np.diff(np.log(errs)) / np.diff(np.log(dts))))
+
+
+@pytest.mark.parametrize("method", ["semi_implicit_euler", "euler"])
+def test_first_order_methods(method: str) -> None:
+    # the leading error term dominates below dt ~ 1e-2 for lambda = -2
+    order = _order_method(method, [1 / 200, 1 / 400, 1 / 800, 1 / 1600])
+    assert abs(order - 1.0) < 0.1
+
+
+def test_rk4_order_on_decay_too() -> None:
+    order = _order_method("rk4", [1 / 10, 1 / 20, 1 / 40])
+    assert abs(order - 4.0) < 0.2
+
+
+def test_stiff_problem_semi_implicit_stable_rk4_not() -> None:
+    p = DecayParams(lam=-1.0e4)
+    kw = {"t_end": 0.1, "dt": 1e-3}
+    semi = simulate(DECAY, p, [1.0], None, method="semi_implicit_euler", **kw)
+    assert semi.success
+    y = np.abs(np.asarray(semi["y"]))
+    assert np.all(np.diff(y) <= 0)  # monotone decay, as the exact solution
+    assert y[-1] < 1e-100
+    rk4 = simulate(DECAY, p, [1.0], None, method="rk4", **kw)
+    # h*lambda = -10 is outside RK4's stability region (|R(-10)| = 291): it blows up
+    assert (not rk4.success) or abs(float(rk4["y"][-1])) > 1e10
+    # RK4 needs h*|lambda| < 2.785 to be stable
+    rk4_small = simulate(DECAY, p, [1.0], None, method="rk4", t_end=0.1, dt=2.5e-4)
+    assert rk4_small.success
+    assert abs(float(rk4_small["y"][-1])) < 1e-10
