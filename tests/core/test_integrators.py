@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tests.core.models import DECAY, OSCILLATOR, DecayParams, OscParams
-from vehdyn import simulate
+from vehdyn import SimulationError, simulate
 
 
 def _osc_exact(t: np.ndarray, omega: float) -> np.ndarray:
@@ -67,3 +67,22 @@ def test_stiff_problem_semi_implicit_stable_rk4_not() -> None:
     rk4_small = simulate(DECAY, p, [1.0], None, method="rk4", t_end=0.1, dt=2.5e-4)
     assert rk4_small.success
     assert abs(float(rk4_small["y"][-1])) < 1e-10
+
+
+def test_partitioned_semi_implicit_euler() -> None:
+    from tests.core.models import OSCILLATOR, OscParams
+
+    # stiff damping: d/m = 1e4 1/s -> explicit Euler on v is unstable at dt = 1e-3
+    p = OscParams(m=1.0, c=100.0, d=1.0e4)
+    kw = {"t_end": 0.5, "dt": 1e-3, "method": "semi_implicit_euler"}
+    part = simulate(OSCILLATOR, p, [0.01, 0.0], {"F": 0.0}, stiff_states=["v"], **kw)
+    full = simulate(OSCILLATOR, p, [0.01, 0.0], {"F": 0.0}, **kw)
+    assert part.success
+    assert full.success
+    # over-damped creep z' ~ -(c/d) z: both give exp(-0.01 t) within the O(h) error of Euler
+    np.testing.assert_allclose(part["z"][-1], 0.01 * np.exp(-0.005), rtol=1e-3)
+    np.testing.assert_allclose(full["z"][-1], 0.01 * np.exp(-0.005), rtol=1e-3)
+    expl = simulate(OSCILLATOR, p, [0.01, 0.0], {"F": 0.0}, t_end=0.5, dt=1e-3, method="euler")
+    assert (not expl.success) or abs(float(expl["z"][-1])) > 1.0
+    with pytest.raises(SimulationError, match="stiff_states given with method = 'rk4'"):
+        simulate(OSCILLATOR, p, [0.01, 0.0], {"F": 0.0}, t_end=0.5, dt=1e-3, stiff_states=["v"])

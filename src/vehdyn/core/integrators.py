@@ -39,13 +39,32 @@ def euler_step(f: F, t: Any, x: Any, h: Any) -> Any:
     return x + h * f(t, x)
 
 
-def semi_implicit_euler_step(f: F, t: Any, x: Any, h: Any) -> Any:
-    """Linearly implicit Euler step (order 1, L-stable on linear problems)."""
+def semi_implicit_euler_step(
+    f: F, t: Any, x: Any, h: Any, stiff: tuple[int, ...] | None = None
+) -> Any:
+    """Linearly implicit Euler step (order 1, L-stable on linear problems).
+
+    Parameters
+    ----------
+    stiff
+        Indices of the states treated implicitly (``None``: all).  The others take an explicit
+        Euler step; only the Jacobian block ``d f_stiff / d x_stiff`` is formed (one forward-mode
+        derivative per stiff state), which keeps large models with a few stiff states cheap.
+    """
     fx = f(t, x)
-    jac = jax.jacfwd(lambda y: f(t, y))(x)
-    n = x.shape[0]
-    lhs = jnp.eye(n, dtype=x.dtype) - h * jac
-    return x + jnp.linalg.solve(lhs, h * fx)
+    if stiff is None:
+        jac = jax.jacfwd(lambda y: f(t, y))(x)
+        lhs = jnp.eye(x.shape[0], dtype=x.dtype) - h * jac
+        return x + jnp.linalg.solve(lhs, h * fx)
+    idx = jnp.asarray(stiff)
+    basis = (
+        jnp.zeros((len(stiff), x.shape[0]), dtype=x.dtype).at[jnp.arange(len(stiff)), idx].set(1.0)
+    )
+    cols = jax.vmap(lambda e: jax.jvp(lambda y: f(t, y), (x,), (e,))[1])(basis)  # (n_s, n)
+    jac_ss = cols[:, idx].T  # d f_s / d x_s
+    lhs = jnp.eye(len(stiff), dtype=x.dtype) - h * jac_ss
+    dx = h * fx
+    return (x + dx).at[idx].set(x[idx] + jnp.linalg.solve(lhs, dx[idx]))
 
 
 STEPPERS: dict[str, tuple[Callable[[F, Any, Any, Any], Any], int]] = {

@@ -28,7 +28,7 @@ import numpy as np
 
 from vehdyn.core.errors import SimulationError
 from vehdyn.core.inputs import InputSource, as_input_source
-from vehdyn.core.integrators import STEPPERS
+from vehdyn.core.integrators import STEPPERS, semi_implicit_euler_step
 from vehdyn.core.model import Model
 from vehdyn.core.result import SimResult
 
@@ -77,11 +77,13 @@ def make_simulator(
     method: str = "rk4",
     save_every: int = 1,
     t0: float = 0.0,
+    stiff_states: tuple[str, ...] | None = None,
 ) -> Callable[[Any, Any, InputSource], Trajectory]:
     """Pure, jittable, differentiable simulation function ``run(params, x0, source)``.
 
     ``x0`` is the state vector ``(n_x,)``; ``source`` an :class:`~vehdyn.core.inputs.InputSource`
-    (see :func:`~vehdyn.core.inputs.as_input_source`).
+    (see :func:`~vehdyn.core.inputs.as_input_source`).  ``stiff_states`` (names) restricts the
+    implicit part of ``"semi_implicit_euler"`` to those states.
     """
     if method not in STEPPERS:
         raise SimulationError(
@@ -89,6 +91,13 @@ def make_simulator(
             f"(or {', '.join(REFERENCE_METHODS)} through simulate())"
         )
     stepper = STEPPERS[method][0]
+    if stiff_states is not None:
+        if method != "semi_implicit_euler":
+            raise SimulationError(
+                f"stiff_states given with method = {method!r}: expected 'semi_implicit_euler'"
+            )
+        idx = tuple(model.states.index(n) for n in stiff_states)
+        stepper = functools.partial(semi_implicit_euler_step, stiff=idx)
     _, n_save = time_grid(t_end, dt, save_every, t0)
 
     def run(p: Any, x0: Any, source: InputSource) -> Trajectory:
@@ -133,8 +142,17 @@ def _compiled(
     save_every: int,
     t0: float,
     axes: tuple[int | None, int | None, int | None] | None,
+    stiff_states: tuple[str, ...] | None = None,
 ) -> Callable[..., Trajectory]:
-    run = make_simulator(model, t_end=t_end, dt=dt, method=method, save_every=save_every, t0=t0)
+    run = make_simulator(
+        model,
+        t_end=t_end,
+        dt=dt,
+        method=method,
+        save_every=save_every,
+        t0=t0,
+        stiff_states=stiff_states,
+    )
     if axes is not None:
         run = jax.vmap(run, in_axes=axes)
     return jax.jit(run)
@@ -189,6 +207,7 @@ def simulate(
     strict: bool = False,
     rtol: float = 1e-10,
     atol: float = 1e-12,
+    stiff_states: tuple[str, ...] | list[str] | None = None,
 ) -> SimResult:
     """Simulate ``model`` from ``x0`` over ``[t0, t_end]`` with fixed step ``dt`` [s].
 
@@ -214,6 +233,8 @@ def simulate(
         a result with ``success == False``.
     rtol, atol
         Tolerances of the reference path only.
+    stiff_states
+        Names of the states ``"semi_implicit_euler"`` treats implicitly (default: all).
 
     Works under ``jax.grad``/``jax.jit`` of the caller (then nothing is checked eagerly).
     """
@@ -227,7 +248,8 @@ def simulate(
         raise SimulationError(
             f"x0 has shape {x0v.shape}; for several initial states use simulate_batch(batch_x0=True)"
         )
-    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), None)
+    stiff = tuple(stiff_states) if stiff_states is not None else None
+    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), None, stiff)
     return _finish(_wrap(model, run(params, x0v, source), dt, method, save_every), strict)
 
 
@@ -264,6 +286,7 @@ def simulate_batch(
     batch_x0: bool = False,
     batch_inputs: bool = False,
     strict: bool = False,
+    stiff_states: tuple[str, ...] | list[str] | None = None,
 ) -> SimResult:
     """Simulate many variants at once with ``jax.vmap``.
 
@@ -298,7 +321,8 @@ def simulate_batch(
     if len(set(sizes.values())) != 1:
         raise SimulationError(f"simulate_batch: batch sizes differ: {sizes}")
     axes = (0 if batch_params else None, 0 if batch_x0 else None, 0 if batch_inputs else None)
-    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), axes)
+    stiff = tuple(stiff_states) if stiff_states is not None else None
+    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), axes, stiff)
     return _finish(_wrap(model, run(params, x0v, source), dt, method, save_every), strict)
 
 
