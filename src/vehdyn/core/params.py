@@ -205,7 +205,7 @@ def parameters(cls: type[T]) -> type[T]:
 
     cls.__post_init__ = __post_init__  # type: ignore[attr-defined]
     dc = dataclasses.dataclass(frozen=True, kw_only=True, eq=False)(cls)
-    fields = dataclasses.fields(dc)
+    fields = dataclasses.fields(dc)  # type: ignore[arg-type]
     data_names = tuple(f.name for f in fields if not f.metadata.get("static"))
     meta_names = tuple(f.name for f in fields if f.metadata.get("static"))
 
@@ -224,7 +224,7 @@ def parameters(cls: type[T]) -> type[T]:
             object.__setattr__(obj, n, v)
         return obj
 
-    jax.tree_util.register_pytree_with_keys(dc, flatten_with_keys, unflatten, flatten)
+    jax.tree_util.register_pytree_with_keys(dc, flatten_with_keys, unflatten, flatten)  # type: ignore[arg-type]
     dc.__vehdyn_parameters__ = True  # type: ignore[attr-defined]
     return dc
 

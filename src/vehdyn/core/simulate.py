@@ -268,7 +268,7 @@ def _batch_size(name: str, tree: Any) -> int:
             f"simulate_batch: {name} is marked as batched but its leaves do not share a leading "
             f"batch axis (leading sizes {sorted(s for s in sizes if s is not None)})"
         )
-    return sizes.pop()
+    return int(sizes.pop())  # type: ignore[arg-type]
 
 
 def simulate_batch(

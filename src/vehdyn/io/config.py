@@ -89,7 +89,7 @@ def _allowed(cls: type, loc: tuple[Any, ...]) -> list[str]:
         nxt = hints.get(part) if isinstance(part, str) else None
         if not is_parameters(nxt):
             break
-        target = nxt
+        target = typing.cast(type, nxt)
         hints = typing.get_type_hints(target)
     return [f.name for f in dataclasses.fields(target)]
 
@@ -120,7 +120,7 @@ def _build(cls: type, data: Mapping[str, Any]) -> Any:
     for f in dataclasses.fields(cls):
         v = data[f.name]
         hint = hints.get(f.name)
-        kwargs[f.name] = _build(hint, v) if is_parameters(hint) else v
+        kwargs[f.name] = _build(typing.cast(type, hint), v) if is_parameters(hint) else v
     return cls(**kwargs)
 
 

@@ -40,6 +40,6 @@ def run(args: argparse.Namespace) -> int:
             print(f"  {ch:<3d} {'; '.join(titles)}")
     if show in (None, "demos"):
         print("demos (vehdyn demo):")
-        for m in demo_modules():
-            print(f"  {m.__name__.rsplit('.', 1)[-1]:24s} {m.TITLE}")
+        for mod in demo_modules():
+            print(f"  {mod.__name__.rsplit('.', 1)[-1]:24s} {mod.TITLE}")
     return 0
