@@ -302,7 +302,7 @@ def optimise(
     )
 
 
-TABLES = {
+TABLES: dict[str, dict[str, Any]] = {
     "5.3": {"criterion": "G_K1", "linear": True, "p5_max": 0.99, "start_from": None},
     "5.4": {"criterion": "G_K1", "linear": False, "p5_max": 0.99, "start_from": "5.3"},
     "5.5": {"criterion": "G_K2", "linear": True, "p5_max": 0.99, "start_from": None},
@@ -334,7 +334,7 @@ def notes_tables(
     from vehdyn.road.obstacle_track import notes_track
 
     out: dict[str, list[tuple[int, str, OptimisationResult]]] = {}
-    order = sorted(
+    order: list[str] = sorted(
         set(tables) | {TABLES[t]["start_from"] for t in tables if TABLES[t]["start_from"]}
     )
     for name in order:

@@ -28,7 +28,7 @@ import jax.numpy as jnp
 
 from vehdyn.core.inputs import InputSource
 from vehdyn.core.model import Model
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import SignalLayout
 from vehdyn.core.units import G_NOTES
 from vehdyn.elements.dampers import digressive_force
@@ -164,7 +164,7 @@ WHEEL_MODEL = Model(
 
 
 @parameters
-class QuarterCarParams:
+class QuarterCarParams(ParamsBase):
     """Nonlinear quarter car of Eqs. (5.27)-(5.32) (vehicle data as in table 5.2).
 
     ``p1 .. p4`` define the digressive damper (5.31) (compression ``p1, p2``, rebound

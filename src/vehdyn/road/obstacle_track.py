@@ -22,7 +22,7 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.road.base import Track
 
 __all__ = ["NOTES_TRACK_SCALES", "ObstacleTrack", "notes_track", "random_obstacle_track"]
@@ -43,7 +43,7 @@ _NOTES_DRAW = {
 
 
 @parameters
-class ObstacleTrack(Track):
+class ObstacleTrack(Track, ParamsBase):
     """Sequence of raised-cosine obstacles (see module docstring); flat (``z = 0``) elsewhere.
 
     ``s_start`` must be increasing with ``s_start[i] + L[i] <= s_start[i+1]`` (no overlap).

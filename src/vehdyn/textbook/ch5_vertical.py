@@ -65,7 +65,7 @@ PARAM_UNITS = {"p1": "N s/m", "p2": "s/m", "p3": "N s/m", "p4": "s/m", "p5": "-"
 # Fig. 5.10: amplitudes [m] and frequencies [Hz] (the notes do not print them)
 HYDRO_AMPLITUDES = np.array([0.1, 0.2, 0.5, 1.0, 2.0]) * 1e-3
 HYDRO_FREQUENCIES = np.linspace(1.0, 50.0, 50)
-SWEEP = {"f_0": 1.0, "f_E": 50.0, "N": 200}
+SWEEP_F0, SWEEP_FE, SWEEP_N = 1.0, 50.0, 200
 
 
 def reproduce(rep: Any) -> None:
@@ -432,8 +432,8 @@ def _frequency(rep: Any) -> None:
     from vehdyn.elements import notes_hydromount
     from vehdyn.plot.vertical import dynamic_stiffness_figure
 
-    c = sweep_constants(SWEEP["f_0"], SWEEP["f_E"], SWEEP["N"])
-    s = f"Eqs. (5.55), (5.56) with f_0 = {SWEEP['f_0']} Hz, f_E = {SWEEP['f_E']} Hz, N = {SWEEP['N']}"
+    c = sweep_constants(SWEEP_F0, SWEEP_FE, SWEEP_N)
+    s = f"Eqs. (5.55), (5.56) with f_0 = {SWEEP_F0} Hz, f_E = {SWEEP_FE} Hz, N = {SWEEP_N}"
     rep.add("sweep sine q", computed=c["q"], unit="-", source=s)
     rep.add("sweep sine q/p", computed=c["q_over_p"], unit="1/s", source=s + " (sign corrected)")
     rep.add("sweep sine p", computed=c["p"], unit="s", source=s)
@@ -458,7 +458,7 @@ def _frequency(rep: Any) -> None:
             source=src,
         )
     resp = stepped_sine(hm, HYDRO_FREQUENCIES, HYDRO_AMPLITUDES, max_dt=2e-3)
-    sw = sweep_response(hm, [1e-3], max_dt=2e-3, **SWEEP)
+    sw = sweep_response(hm, [1e-3], f_0=SWEEP_F0, f_E=SWEEP_FE, N=SWEEP_N, max_dt=2e-3)
     rep.save_figure(
         dynamic_stiffness_figure(resp, sweep=sw, title="Fig. 5.10: hydro-mount (s_F = 0.2 mm)"),
         "fig_5_10_hydromount",
