@@ -67,7 +67,11 @@ class TrackInput(InputSource):
 
     def __call__(self, t: Any) -> Any:
         s = self.s_0 + self.v_F * t
-        return jnp.stack([self.track.z(s), self.track.dz_ds(s) * self.v_F])
+        if hasattr(self.track, "z_and_slope"):  # one lookup for both (ObstacleTrack)
+            z, dz = self.track.z_and_slope(s)
+        else:
+            z, dz = self.track.z(s), self.track.dz_ds(s)
+        return jnp.stack([z, dz * self.v_F])
 
 
 jax.tree_util.register_dataclass(TrackInput, data_fields=["track", "v_F", "s_0"], meta_fields=[])

@@ -11,8 +11,9 @@ distributions, so vehdyn fixes them (documented in ``docs/vertical.md``):
   continuous (the quarter car needs ``dz_R/dt``, Eq. (5.4));
 * the draw is reproducible from ``seed`` (NumPy ``default_rng``).
 
-At most one obstacle is active at any ``s``; it is found with ``searchsorted``, so one evaluation
-costs ``O(log n)`` and the track is cheap inside a time integrator.
+At most one obstacle is active at any ``s``; it is found by comparing ``s`` with the obstacle
+starts, and :meth:`ObstacleTrack.z_and_slope` returns height and slope from one lookup, so the
+track stays cheap inside a time integrator.
 """
 
 from __future__ import annotations
@@ -74,7 +75,10 @@ class ObstacleTrack(Track, ParamsBase):
     def _local(self, s: Any) -> tuple[Any, Any, Any, Any]:
         s = jnp.asarray(s, dtype=jnp.float64)
         s0 = jnp.atleast_1d(jnp.asarray(self.s_start))
-        i = jnp.clip(jnp.searchsorted(s0, s, side="right") - 1, 0, s0.shape[0] - 1)
+        # a few dozen obstacles: comparing with all starts is cheaper than a binary search loop
+        i = jnp.clip(
+            jnp.searchsorted(s0, s, side="right", method="compare_all") - 1, 0, s0.shape[0] - 1
+        )
         L = jnp.atleast_1d(jnp.asarray(self.L))[i]
         h = jnp.atleast_1d(jnp.asarray(self.h))[i] * self.scale
         xi = s - s0[i]
@@ -90,6 +94,13 @@ class ObstacleTrack(Track, ParamsBase):
         """Slope ``dz_R/ds`` [-] (closed form)."""
         xi, L, h, inside = self._local(s)
         return jnp.where(inside, jnp.pi * h / L * jnp.sin(2.0 * jnp.pi * xi / L), 0.0)
+
+    def z_and_slope(self, s: Any) -> tuple[Any, Any]:
+        """``(z_R(s), dz_R/ds)`` with one obstacle lookup (used by time integrators)."""
+        xi, L, h, inside = self._local(s)
+        arg = 2.0 * jnp.pi * xi / L
+        z = jnp.where(inside, 0.5 * h * (1.0 - jnp.cos(arg)), 0.0)
+        return z, jnp.where(inside, jnp.pi * h / L * jnp.sin(arg), 0.0)
 
     def scaled(self, factor: float) -> ObstacleTrack:
         """The same obstacles with all heights multiplied by ``factor``."""
