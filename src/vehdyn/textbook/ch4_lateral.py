@@ -131,7 +131,7 @@ def _kinematics(rep: Any, fig: Any) -> None:
         p,
         np.zeros(4),
         {"v_x2": vt, "delta": (ts, ds)},
-        t_end=30.0,
+        t_end=12.0,
         dt=0.01,
         save_every=5,
         strict=True,
