@@ -88,3 +88,10 @@ def test_bad_parameters():
         TrailerParams(a=-2.7, b=1.0, c=3.0)
     with pytest.raises(ParameterError, match=r"TrailerParams.c = 0 \[m\]: expected > 0"):
         TrailerParams(a=2.7, b=1.0, c=0.0)
+
+
+def test_bad_arguments_of_the_closed_forms():
+    with pytest.raises(ParameterError, match=r"steady_circle: delta = 0 \[rad\]: expected > 0"):
+        steady_circle(P, 0.0)
+    with pytest.raises(ParameterError, match=r"clothoid_entry: T = 0 \[s\]: expected > 0"):
+        clothoid_entry([0.0, 1.0], 10.0, 0.02, 0.0, 2.7)

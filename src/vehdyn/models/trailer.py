@@ -21,9 +21,11 @@ from __future__ import annotations
 
 from typing import Any
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
+from vehdyn.core.errors import ParameterError
 from vehdyn.core.model import Model
 from vehdyn.core.params import param, parameters
 from vehdyn.core.signals import SignalLayout
@@ -139,6 +141,11 @@ def clothoid_entry(t: Any, v: float, k_C: float, T: float, a: float) -> dict[str
     """
     from scipy.special import fresnel
 
+    for name, value, unit in (("v", v, "m/s"), ("k_C", k_C, "1/m"), ("T", T, "s"), ("a", a, "m")):
+        if not float(value) > 0.0:
+            raise ParameterError(
+                f"clothoid_entry: {name} = {float(value):g} [{unit}]: expected > 0"
+            )
     t = np.asarray(t, dtype=float)
     alpha = v * k_C / (2.0 * T)  # gamma = alpha t^2
     scale = np.sqrt(np.pi / (2.0 * alpha))
@@ -160,6 +167,11 @@ def steady_circle(p: TrailerParams, delta: Any) -> dict[str, Any]:
     (coupling point), ``R_3`` (trailer axle) [m] and the off-tracking ``R_2 - R_3`` [m] (> 0: the
     trailer runs inside the vehicle's track).  For ``delta > 0`` (left turn).
     """
+    if not isinstance(delta, jax.core.Tracer) and not float(np.min(np.asarray(delta))) > 0.0:
+        raise ParameterError(
+            f"steady_circle: delta = {float(np.min(np.asarray(delta))):g} [rad]: expected > 0 "
+            "(left turn; straight driving has no circle)"
+        )
     R2 = p.a / jnp.tan(delta)
     RK = jnp.sqrt(R2**2 + p.b**2)
     # a sin κ + b cos κ tan δ = -c tan δ  <=>  R2 sin κ + b cos κ = -c
