@@ -196,3 +196,19 @@ def test_bad_input(car):
         ParameterError, match=r"LinearSingleTrackParams.a1 = -1.2 \[m\]: expected > 0"
     ):
         car.replace(a1=-1.2)
+
+
+def test_core_linearize_gives_the_notes_matrices(car):
+    from vehdyn.core.linear import linearize
+
+    for v in (-20.0, 15.0):
+        p = car.replace(v=v)
+        sys = linearize(MODEL, p, np.zeros(2), np.zeros(1))
+        A, B = st.state_matrices(p)
+        np.testing.assert_allclose(sys.A, A, rtol=1e-13)
+        np.testing.assert_allclose(sys.B, B, rtol=1e-13)
+        np.testing.assert_allclose(
+            np.sort_complex(sys.eigenvalues()),
+            np.sort_complex(np.asarray(st.eigenvalues(p))),
+            rtol=1e-10,
+        )

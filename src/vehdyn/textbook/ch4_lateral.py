@@ -268,7 +268,7 @@ def _steady_cornering(rep: Any, fig: Any) -> None:
     )
     rep.save_figure(fig.fig_wheel_loads(ay, WHEEL_LOAD_CAR, cases), "fig4_11_wheel_loads")
 
-    m, a1, a2, v, R = 1200.0, 1.2, 1.3, 15.0, 60.0
+    m, a1, a2, v, R = 1200.0, 1.2, 1.3, 7.0, 12.0  # tight turn: the drive layouts differ visibly
     delta = float(np.arctan((a1 + a2) / R))
     beta_A = float(ak.ackermann_sideslip(delta, a1, a2))
     for k, name in ((0.0, "RWD"), (0.5, "AWD k=0.5"), (1.0, "FWD")):
@@ -280,7 +280,7 @@ def _steady_cornering(rep: Any, fig: Any) -> None:
             reference=0.0,
         )
         rep.add(
-            f"drive force at beta = 0, {name} (m=1200 kg, v=15 m/s, R=60 m)",
+            f"drive force at beta = 0, {name} (m=1200 kg, v=7 m/s, R=12 m)",
             computed=float(co.drive_force(0.0, delta, a1, a2, k, m, v, R)),
             unit="N",
             source="Eq. (4.69) (not printed)",
