@@ -134,8 +134,8 @@ def fig_brake_distributions(
             ax.plot(b1, zl - b1, f"C{i}o", ms=4)
     for mu in mus:  # lock lines: front B1 = mu (a2/L + h/L z), rear B2 = mu (a1/L - h/L z)
         zz = np.linspace(0.0, 1.3, 50)
-        b1 = mu * (a2 / L + h / L * zz)
-        ax.plot(b1, zz - b1, color="0.6", lw=0.7, ls="--")
+        lock1 = mu * (a2 / L + h / L * zz)
+        ax.plot(lock1, zz - lock1, color="0.6", lw=0.7, ls="--")
         b2 = mu * (a1 / L - h / L * zz)
         ax.plot(zz - b2, b2, color="0.6", lw=0.7, ls=":")
         ax.annotate(

@@ -29,7 +29,7 @@ CAR_WITH_CARAVAN = tr.TrailerParams(a=2.7, b=1.0, c=4.5)
 """Passenger car (wheelbase 2.7 m) with a caravan: coupling 1.0 m behind the rear axle, drawbar +
 trailer body 4.5 m to the trailer axle (chosen; the notes give no values for Fig. 4.5)."""
 
-WHEEL_LOAD_CAR = {
+WHEEL_LOAD_CAR: dict[str, Any] = {
     "m": 1400.0,
     "a1": 1.1,
     "a2": 1.5,
@@ -94,9 +94,9 @@ def _kinematics(rep: Any, fig: Any) -> None:
         save_every=5,
         strict=True,
     )
-    ref = tr.clothoid_entry(np.asarray(res.t), v, k_C, T, a_)
+    clo = tr.clothoid_entry(np.asarray(res.t), v, k_C, T, a_)
     dev = float(
-        np.max(np.hypot(np.asarray(res["x_F"]) - ref["x_F"], np.asarray(res["y_F"]) - ref["y_F"]))
+        np.max(np.hypot(np.asarray(res["x_F"]) - clo["x_F"], np.asarray(res["y_F"]) - clo["y_F"]))
     )
     rep.add(
         "entering a curve: max distance simulated vs analytic clothoid (RK4, dt = 10 ms)",
@@ -114,12 +114,12 @@ def _kinematics(rep: Any, fig: Any) -> None:
     )
     rep.add(
         "entering a curve: final steering angle arctan(a k_C) vs small-angle a k_C",
-        computed=float(np.rad2deg(ref["delta"][-1])),
+        computed=float(np.rad2deg(clo["delta"][-1])),
         unit="deg",
         source="Eqs. (4.24), (4.29)",
-        reference=float(np.rad2deg(ref["delta_small"][-1])),
+        reference=float(np.rad2deg(clo["delta_small"][-1])),
     )
-    rep.save_figure(fig.fig_clothoid_entry(res, ref), "fig4_5_entering_a_curve")
+    rep.save_figure(fig.fig_clothoid_entry(res, clo), "fig4_5_entering_a_curve")
 
     # off-tracking in a 90 deg turn and jack-knifing when reversing
     vt, dlt = 3.0, 0.45
