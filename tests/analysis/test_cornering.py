@@ -88,3 +88,20 @@ def test_bad_input():
         co.drive_force(0.0, 0.05, k=1.5, **CAR)
     with pytest.raises(ParameterError, match=r"drive_force: R = 0 \[m\]: expected != 0"):
         co.drive_force(0.0, 0.05, k=0.0, **{**CAR, "R": 0.0})
+
+
+def test_steady_drive_force_of_the_single_track_model():
+    from vehdyn import vary
+    from vehdyn.models.single_track import LinearSingleTrackParams
+
+    p = LinearSingleTrackParams(m=700.0, Theta=1000.0, a1=1.2, a2=1.3, c_S1=8e4, c_S2=1.1e5, v=10.0)
+    d0 = 0.025
+    out = co.steady_drive_force(vary(p, v=np.array([0.05, 5.0, 15.0, 30.0])), d0, 0.0)
+    rel = np.asarray(out["F_D_rel"])
+    # v -> 0: the linear kinematic beta = a2/L delta0 differs from (4.70) only by O(delta^3)
+    assert abs(rel[0]) < d0**3
+    # small angles: F_D/(m v^2/R) = a2/L delta0 - beta_st, positive and growing with speed
+    np.testing.assert_allclose(rel, 1.3 / 2.5 * d0 - np.asarray(out["beta"]), atol=d0**3)
+    assert np.all(np.diff(rel) > 0)
+    with pytest.raises(ParameterError, match=r"steady_drive_force: v = -10 \[m/s\]: expected > 0"):
+        co.steady_drive_force(p.replace(v=-10.0), d0, 0.0)

@@ -22,7 +22,7 @@ import jax.numpy as jnp
 from vehdyn.analysis._checks import check
 from vehdyn.core.units import G_NOTES
 
-__all__ = ["cornering_forces", "drive_force", "wheel_loads"]
+__all__ = ["cornering_forces", "drive_force", "steady_drive_force", "wheel_loads"]
 
 
 def _check_common(func: str, a1: Any, a2: Any, k: Any) -> None:
@@ -126,3 +126,23 @@ def wheel_loads(
         "dF_z1": dF1,
         "dF_z2": dF2,
     }
+
+
+def steady_drive_force(p: Any, delta0: Any, k: Any) -> dict[str, Any]:
+    """Cornering resistance of the linear single-track model's steady state, (4.69) with (4.115).
+
+    Combines the steady side-slip angle ``β_st`` and radius ``R = v/ω_st`` (4.115), (4.116),
+    (4.121) of a :class:`~vehdyn.models.single_track.LinearSingleTrackParams` ``p`` (forward,
+    ``v > 0``; may be a speed batch) at the steering angle ``delta0`` with the drive force (4.69).
+    The single-track model itself neglects the longitudinal forces, so this is the first-order
+    estimate the notes describe: ``β_st`` is below the Ackermann value (4.70) and ``F_D > 0``.
+
+    Returns ``F_D`` [N], ``beta`` [rad], ``R`` [m] and ``F_D_rel = F_D/(m v²/R)`` [-].
+    """
+    from vehdyn.analysis.single_track import steady_state
+
+    check("steady_drive_force", "v", p.v, "m/s", gt=0.0)
+    beta, omega = steady_state(p, delta0)
+    R = p.v / omega
+    F_D = drive_force(beta, delta0, p.a1, p.a2, k, p.m, p.v, R)
+    return {"F_D": F_D, "beta": beta, "R": R, "F_D_rel": F_D / (p.m * p.v**2 / R)}

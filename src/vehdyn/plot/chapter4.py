@@ -27,6 +27,7 @@ __all__ = [
     "fig_eigenvalues",
     "fig_overturning",
     "fig_space_requirement",
+    "fig_steady_drive_force",
     "fig_steady_state",
     "fig_step_steer",
     "fig_trailer_manoeuvres",
@@ -338,6 +339,31 @@ def fig_understeer(variants: dict[str, Any], v_max: float = 60.0) -> Any:
         ax2.plot(ay / G_NOTES, np.rad2deg(L / 100.0 + eg * ay), label=name)
     ax1.set(xlabel="v [m/s]", ylabel="ω_st/δ0 [1/s]", ylim=(0, 15), title="Yaw-rate gain")
     ax2.set(xlabel="a_y / g [-]", ylabel="δ0 [deg]", title="Steering angle on R = 100 m")
+    for ax in (ax1, ax2):
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    return fig
+
+
+def fig_steady_drive_force(p: Any, delta0: float, v_max: float = 35.0) -> Any:
+    """Cornering resistance over speed: drive force (4.69) with the single-track steady state."""
+    plt = pyplot()
+    v = np.linspace(0.5, v_max, 150)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10.0, 4.0))
+    for k, name in ((0.0, "RWD"), (0.5, "AWD k = 0.5"), (1.0, "FWD")):
+        out = co.steady_drive_force(vary(p, v=v), delta0, k)
+        ax1.plot(v, np.asarray(out["F_D"]), label=name)
+        ax2.plot(v, np.asarray(out["F_D_rel"]), label=name)
+    ax1.set(
+        xlabel="v [m/s]",
+        ylabel="F_D [N]",
+        title=f"Drive force to hold the turn, δ0 = {np.rad2deg(delta0):.4f}°",
+    )
+    ax2.set(
+        xlabel="v [m/s]",
+        ylabel="F_D / (m v²/R) [-]",
+        title="relative (layouts differ by 1 - cos δ0 only)",
+    )
     for ax in (ax1, ax2):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)

@@ -388,6 +388,14 @@ def _single_track(rep: Any, fig: Any) -> None:
     rep.save_figure(fig.fig_step_steer(results, closed, d0), "fig4_step_steer")
     rep.save_figure(fig.fig_eigenvalues(p), "fig4_eigenvalues_over_speed")
     rep.save_figure(fig.fig_steady_state(p, delta0), "fig4_14_steady_state")
+    F = co.steady_drive_force(p.replace(v=20.0), delta0, 0.0)
+    rep.add(
+        "cornering resistance RWD at 20 m/s on the Fig. 4.14 circle, F_D/(m v^2/R)",
+        computed=float(F["F_D_rel"]),
+        unit="-",
+        source="Eqs. (4.69), (4.115) (not printed)",
+    )
+    rep.save_figure(fig.fig_steady_drive_force(p, delta0), "fig4_cornering_resistance_over_speed")
     variants = {
         "understeer": p,
         "neutral": p.replace(c_S1=float(p.a2 * p.c_S2 / p.a1)),
