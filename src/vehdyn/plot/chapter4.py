@@ -26,6 +26,7 @@ __all__ = [
     "fig_cornering_resistance",
     "fig_eigenvalues",
     "fig_overturning",
+    "fig_roll_sketch",
     "fig_space_requirement",
     "fig_steady_drive_force",
     "fig_steady_state",
@@ -367,4 +368,56 @@ def fig_steady_drive_force(p: Any, delta0: float, v_max: float = 35.0) -> Any:
     for ax in (ax1, ax2):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
+    return fig
+
+
+def _box(ax: Any, cy: float, cz: float, w: float, h: float, angle: float, **kw: Any) -> None:
+    """Rectangle of width w (y) and height h (z) about (cy, cz), rotated by ``angle`` about x."""
+    c, s = np.cos(angle), np.sin(angle)
+    pts = np.array(
+        [[-w / 2, -h / 2], [w / 2, -h / 2], [w / 2, h / 2], [-w / 2, h / 2], [-w / 2, -h / 2]]
+    )
+    # rotation about x (forward, out of the page when y points left): y' = y c - z s, z' = y s + z c
+    ys = cy + pts[:, 0] * c - pts[:, 1] * s
+    zs = cz + pts[:, 0] * s + pts[:, 1] * c
+    ax.plot(-ys, zs, **kw)  # seen from behind: left (+y) drawn on the left, i.e. x_plot = -y
+
+
+def fig_roll_sketch(params: dict[str, Any], a_y: float, scale: float = 4.0) -> Any:
+    """Fig. 4.9 as a sketch: the axle seen from behind at ``a_y`` [m/s²], deformations x ``scale``."""
+    from vehdyn.models import roll_plane as rp
+
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(params), figsize=(5.2 * len(params), 2.9))
+    for ax, (name, p) in zip(np.atleast_1d(axes), params.items(), strict=True):
+        s = {k: float(v) * scale for k, v in rp.solve(p, a_y).items()}
+        b, r0, h0 = float(p.b), float(p.r0), float(p.h0)
+        ax.plot([-1.3 * b, 1.3 * b], [0, 0], "k", lw=1)
+        _box(ax, s["y_A"], h0 + s["z_A"], 0.9 * b, 0.5, s["alpha_A"], color="C0", lw=1.5)
+        for side, z_i, g_i, y_i in (
+            (1.0, s["z_1"], s["gamma_1"], float(p.dy_dz) * s["z_1"]),
+            (-1.0, s["z_2"], s["gamma_2"], -float(p.dy_dz) * s["z_2"]),
+        ):
+            yc = side * b / 2 + s["y_A"] + (h0 - r0) * s["alpha_A"] + y_i
+            zc = r0 + s["z_A"] + side * b / 2 * s["alpha_A"] + z_i
+            _box(ax, yc, zc, 0.2, 2 * r0, g_i, color="k", lw=1.2)
+        h_rc = float(rp.roll_centre_height(p))
+        ax.plot([0.0], [h_rc], "C3o", ms=5, label=f"roll centre {h_rc:.2f} m")
+        ax.annotate(
+            "",
+            xy=(0.5, h0 + 0.45),
+            xytext=(0.0, h0 + 0.45),
+            arrowprops={"arrowstyle": "->", "color": "C3"},
+        )
+        ax.text(0.55, h0 + 0.42, "m a_y outwards", fontsize=7, color="C3")
+        ax.set(
+            title=f"{name}: roll {s['alpha_A'] / scale * 180 / np.pi:.1f}°, outer camber "
+            f"{s['gamma_2'] / scale * 180 / np.pi:.1f}°",
+            xlabel="lateral [m] (seen from behind)",
+            ylabel="height [m]",
+        )
+        ax.set_aspect("equal")
+        ax.set_ylim(-0.15, 1.15)
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle(f"a_y = {a_y / G_NOTES:.2f} g, displacements x {scale:g} (left turn)", fontsize=9)
     return fig
