@@ -251,12 +251,12 @@ def _steady_cornering(rep: Any, fig: Any) -> None:
     rep.save_figure(
         fig.fig_camber({"a) no kinematics": base, "b) camber compensation": comp}),
         "fig4_9_camber_compensation",
-        rep.save_figure(
-            fig.fig_roll_sketch(
-                {"a) no kinematics": base, "b) camber compensation": comp}, 0.8 * G_NOTES
-            ),
-            "fig4_9_roll_sketch",
+    )
+    rep.save_figure(
+        fig.fig_roll_sketch(
+            {"a) no kinematics": base, "b) camber compensation": comp}, 0.8 * G_NOTES
         ),
+        "fig4_9_roll_sketch",
     )
 
     ay = np.linspace(0.0, 0.8, 41) * G_NOTES
