@@ -74,5 +74,20 @@ def test_chapter4_reproduction(tmp_path):
         assert printed in items, printed
     assert _check(rows) >= 15
     names = {p.name for p in rep.files}
-    for fig in ("fig4_3", "fig4_5", "fig4_7", "fig4_9", "fig4_14", "fig4_trailer"):
+    for fig in (
+        "fig4_1_",
+        "fig4_3",
+        "fig4_5",
+        "fig4_7",
+        "fig4_9_camber",
+        "fig4_9_roll",
+        "fig4_11",
+        "fig4_12",
+        "fig4_14",
+        "fig4_trailer",
+        "fig4_eigen",
+        "fig4_step",
+        "fig4_under",
+        "fig4_cornering",
+    ):
         assert any(n.startswith(fig) for n in names), fig
