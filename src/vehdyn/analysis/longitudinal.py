@@ -25,7 +25,7 @@ from typing import Any
 import jax.numpy as jnp
 
 from vehdyn.analysis._checks import check
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.units import G_NOTES
 
 __all__ = [
@@ -224,7 +224,7 @@ def optimal_initial_gradient(a1: Any, a2: Any) -> Any:
 
 
 @parameters
-class BrakeDistribution:
+class BrakeDistribution(ParamsBase):
     """Installed distribution of brake forces (Fig. 3.7), as magnitudes normalised by ``m g``.
 
     Brake forces are counted positive here (``B_i = -F_xi/(m g) >= 0``).  The rear brake force

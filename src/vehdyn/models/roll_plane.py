@@ -44,7 +44,7 @@ from typing import Any
 import jax
 import jax.numpy as jnp
 
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import SignalLayout
 
 __all__ = [
@@ -70,7 +70,7 @@ COORDINATES = SignalLayout.of(
 
 
 @parameters
-class RollPlaneParams:
+class RollPlaneParams(ParamsBase):
     """Parameters of the planar roll model (Fig. 4.8)."""
 
     m_A: float = param("kg", "body mass carried by the axle", gt=0)

@@ -28,14 +28,14 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.core.model import Model
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import SignalLayout
 
 __all__ = ["INPUTS", "MODEL", "OUTPUTS", "STATES", "LinearSingleTrackParams", "lateral_slips"]
 
 
 @parameters
-class LinearSingleTrackParams:
+class LinearSingleTrackParams(ParamsBase):
     """Parameters of the linear single-track model (Fig. 4.13)."""
 
     m: float = param("kg", "vehicle mass", gt=0)
