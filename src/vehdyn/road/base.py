@@ -49,6 +49,10 @@ class RoadSurface:
         n = jnp.stack([-zx, -zy, jnp.ones_like(zx)], axis=-1)
         return n / jnp.linalg.norm(n, axis=-1, keepdims=True)
 
+    def height_and_normal(self, x: Any, y: Any) -> tuple[Any, Any]:
+        """Height ``(...)`` and unit normal ``(..., 3)``; sampled roads do both in one lookup."""
+        return self.height(x, y), self.normal(x, y)
+
     def friction(self, x: Any, y: Any) -> Any:  # pragma: no cover - interface
         raise NotImplementedError
 
