@@ -381,12 +381,15 @@ def _assemble(
 
 
 def _fmt_field(x: float, width: int) -> str:
-    """Right-aligned number with as many significant digits as fit ``width - 1`` characters."""
+    """Right-aligned number with as many significant digits as fit ``width`` characters.
+
+    Fields may touch (``0.0000000-0.0111111``): the reader splits by width, not by blanks.
+    """
     if not np.isfinite(x):
         return "*missing*".rjust(width)
-    for digits in range(width - 3, 0, -1):
+    for digits in range(width - 2, 0, -1):
         text = f"{x:.{digits}g}"
-        if len(text) <= width - 1:
+        if len(text) <= width:
             return text.rjust(width)
     raise ConfigError(
         f"CRG writer: {x!r} does not fit a {width}-character field"

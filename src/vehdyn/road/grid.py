@@ -379,15 +379,21 @@ def load_profile(
     if not path.is_file():
         raise ConfigError(f"road profile {path}: file not found")
     meta = _read_meta(path)
-    try:
-        data = np.genfromtxt(path, delimiter=",", names=True, comments="#", dtype=float)
-    except ValueError as exc:
-        raise ConfigError(f"road profile {path}: unreadable CSV ({exc})") from None
-    names = data.dtype.names or ()
+    lines = [ln for ln in path.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
+    if len(lines) < 3:
+        raise ConfigError(f"road profile {path}: expected a header line and at least 2 rows")
+    names = tuple(n.strip() for n in lines[0].split(","))
     if "s" not in names or not ({"z"} <= set(names) or {"z_left", "z_right"} <= set(names)):
         raise ConfigError(
             f"road profile {path}: columns {names}, expected 's,z' or 's,z_left,z_right'"
         )
+    try:
+        table = np.array([[float(c) for c in ln.split(",")] for ln in lines[1:]])
+    except ValueError as exc:
+        raise ConfigError(f"road profile {path}: unreadable CSV ({exc})") from None
+    if table.ndim != 2 or table.shape[1] != len(names):
+        raise ConfigError(f"road profile {path}: expected {len(names)} values on every row")
+    data = {n: table[:, k] for k, n in enumerate(names)}
     s = np.atleast_1d(data["s"])
     cols = ["z"] if "z" in names else ["z_left", "z_right"]
     for c in ["s", *cols]:

@@ -70,9 +70,9 @@ def default_band(length: float, spacing: float) -> tuple[float, float]:
 
 def _check_geometry(length: float, spacing: float, what: str = "length") -> int:
     if not (np.isfinite(length) and length > 0):
-        raise ParameterError(f"road {what} = {length!r} [m]: expected a finite number > 0")
+        raise ParameterError(f"road {what} = {length:g} [m]: expected a finite number > 0")
     if not (np.isfinite(spacing) and spacing > 0):
-        raise ParameterError(f"road spacing = {spacing!r} [m]: expected a finite number > 0")
+        raise ParameterError(f"road spacing = {spacing:g} [m]: expected a finite number > 0")
     n = round(length / spacing) + 1
     if n < 16:
         raise ParameterError(
@@ -206,7 +206,7 @@ def random_parallel_tracks(
     n = _check_geometry(length, spacing)
     band = _check_band(band, length, spacing)
     if not (np.isfinite(track_width) and track_width > 0):
-        raise ParameterError(f"track_width = {track_width!r} [m]: expected a finite number > 0")
+        raise ParameterError(f"track_width = {track_width:g} [m]: expected a finite number > 0")
     amp, omega = _fft_amplitudes(psd, n, spacing, band)
     if coherence == "isotropic":
         gam = isotropic_coherence(omega, track_width, float(psd.w))
