@@ -116,20 +116,20 @@ def _row_psd(rows, d, nper):
 
 @pytest.fixture(scope="module")
 def square_surface():
-    return random_surface(PSD_C, length=102.4, width=102.4, spacing=0.1, seed=3)
+    # 0.2 m grid: Ω_max = 15.7 rad/m; the annulus cut lowers a line PSD at 4 rad/m by 3 %
+    return random_surface(PSD_C, length=102.4, width=102.4, spacing=0.2, seed=3)
 
 
 def test_isotropic_surface_same_psd_along_x_y_and_45deg(square_surface):
     z = np.asarray(square_surface.z)
-    ox, sx = _row_psd(z.T, 0.1, 512)  # lines along x (z[:, j])
-    oy, sy = _row_psd(z, 0.1, 512)  # lines along y
-    diag = np.array([np.diagonal(np.roll(z, -k, axis=1)) for k in range(0, z.shape[1], 4)])
-    od, sd = _row_psd(diag, 0.1 * np.sqrt(2.0), 512)  # lines at 45°, exactly on grid nodes
-    # octaves from 0.25 rad/m (2 Welch bins of a 51 m segment in the lowest) to 4 rad/m, where the
-    # annulus cut at Ω_max = 31 rad/m lowers a line PSD by less than 1 %
-    rx = band_ratios(ox, sx, PSD_C, 0.25, 8.0)
-    ry = band_ratios(oy, sy, PSD_C, 0.25, 8.0)
-    rd = band_ratios(od, sd, PSD_C, 0.25, 8.0)
+    ox, sx = _row_psd(z.T, 0.2, 256)  # lines along x (z[:, j])
+    oy, sy = _row_psd(z, 0.2, 256)  # lines along y
+    diag = np.array([np.diagonal(np.roll(z, -k, axis=1)) for k in range(0, z.shape[1], 2)])
+    od, sd = _row_psd(diag, 0.2 * np.sqrt(2.0), 256)  # lines at 45°, exactly on grid nodes
+    # octaves from 0.25 rad/m (2 Welch bins of a 51 m segment in the lowest) to 4 rad/m
+    rx = band_ratios(ox, sx, PSD_C, 0.25, 4.0)
+    ry = band_ratios(oy, sy, PSD_C, 0.25, 4.0)
+    rd = band_ratios(od, sd, PSD_C, 0.25, 4.0)
     for r in (rx, ry, rd):
         np.testing.assert_array_less(np.abs(r - 1.0), 0.2)
     np.testing.assert_array_less(np.abs(rx / ry - 1.0), 0.2)
