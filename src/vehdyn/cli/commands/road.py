@@ -1,0 +1,299 @@
+"""``vehdyn road``: generate random roads, inspect road files against a PSD, plot them."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from vehdyn.core.errors import ConfigError
+
+NAME = "road"
+HELP = "generate random roads (ISO 8608 class or S0, w), inspect and plot road files"
+
+
+def _add_psd_args(p: argparse.ArgumentParser, *, required: bool) -> None:
+    g = p.add_argument_group("road PSD, Eq. (6.9) (give --class or --S0)")
+    g.add_argument("--class", dest="iso_class", help="ISO 8608 class A ... H (w = 2)")
+    g.add_argument("--S0", type=float, help="reference PSD S0 at Ω0 = 1 rad/m [m^3]")
+    g.add_argument("--w", type=float, default=2.0, help="waviness w (default: %(default)s)")
+    p.set_defaults(_psd_required=required)
+
+
+def configure(p: argparse.ArgumentParser) -> None:
+    sub = p.add_subparsers(dest="road_command", metavar="ACTION", required=True)
+    gen = sub.add_parser("generate", help="generate a random road into a file")
+    _add_psd_args(gen, required=True)
+    gen.add_argument(
+        "--kind",
+        choices=("track", "tracks", "surface"),
+        default="track",
+        help="one track, two parallel tracks or an isotropic 2-D surface (default: %(default)s)",
+    )
+    gen.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
+    gen.add_argument(
+        "--length", type=float, default=1000.0, help="length [m] (default: %(default)s)"
+    )
+    gen.add_argument(
+        "--spacing", type=float, default=0.05, help="sample spacing [m] (default: %(default)s)"
+    )
+    gen.add_argument(
+        "--track-width",
+        type=float,
+        default=1.5,
+        help="distance of two tracks [m] (default: %(default)s)",
+    )
+    gen.add_argument(
+        "--width", type=float, default=4.0, help="surface width [m] (default: %(default)s)"
+    )
+    gen.add_argument(
+        "--method",
+        choices=("fft", "harmonics"),
+        default="fft",
+        help="profile generator (one track)",
+    )
+    gen.add_argument(
+        "--band",
+        type=float,
+        nargs=2,
+        metavar=("LO", "HI"),
+        help="band [rad/m] (default: ISO 0.01-10 cycles/m within the grid)",
+    )
+    gen.add_argument(
+        "--out",
+        type=Path,
+        required=True,
+        help="output file: .csv (tracks), .npz/.csv/.crg (surface)",
+    )
+    gen.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    ins = sub.add_parser("inspect", help="rms, PSD fit and ISO class of a road file")
+    ins.add_argument(
+        "file", type=Path, help="road file: profile .csv, height map .npz/.npy/.csv, .crg"
+    )
+    _add_psd_args(ins, required=False)
+    ins.add_argument(
+        "--segment", type=float, help="Welch segment length [m] (default: 1/8 of the road)"
+    )
+    pl = sub.add_parser("plot", help="plot profile, PSD and surface of a road file")
+    pl.add_argument("file", type=Path)
+    _add_psd_args(pl, required=False)
+    pl.add_argument("--segment", type=float, help="Welch segment length [m]")
+    pl.add_argument("--out", type=Path, required=True, help="output folder for the PNG files")
+    pl.add_argument(
+        "--overwrite", action="store_true", help="write into an existing non-empty folder"
+    )
+
+
+def _psd(args: argparse.Namespace) -> Any:
+    from vehdyn.road.psd import RoughnessPSD
+
+    if args.iso_class is not None and args.S0 is not None:
+        raise ConfigError("road: give either --class or --S0, not both")
+    if args.iso_class is not None:
+        return RoughnessPSD.from_iso(args.iso_class, args.w)
+    if args.S0 is not None:
+        return RoughnessPSD(S0=args.S0, w=args.w)
+    if args._psd_required:
+        raise ConfigError("road generate: expected --class A...H or --S0 (with --w)")
+    return None
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from vehdyn.io.paths import check_writable_file
+    from vehdyn.road import random_parallel_tracks, random_profile, random_surface, save_height_map
+    from vehdyn.road.crg import write_crg
+    from vehdyn.road.grid import save_profile
+
+    psd = _psd(args)
+    out: Path = args.out
+    check_writable_file(out, overwrite=args.overwrite)
+    band = tuple(args.band) if args.band else None
+    meta = {"S0": float(psd.S0), "w": float(psd.w), "seed": args.seed}
+    suffix = out.suffix.lower()
+    if args.kind == "surface":
+        road = random_surface(
+            psd,
+            length=args.length,
+            width=args.width,
+            spacing=args.spacing,
+            seed=args.seed,
+            band=band,
+        )
+        if suffix == ".crg":
+            write_crg(
+                out,
+                0.0,
+                float(road.dx),
+                road.y,
+                np.asarray(road.z),
+                x_start=float(road.x0),
+                comment=f"vehdyn random surface {meta}",
+            )
+        else:
+            save_height_map(out, road)
+        shape = np.shape(road.z)
+        what = f"isotropic surface {shape[0]} x {shape[1]} nodes"
+    else:
+        if suffix != ".csv":
+            raise ConfigError(
+                f"road generate --kind {args.kind}: expected a .csv output file, got {out}"
+            )
+        if args.kind == "track":
+            road = random_profile(
+                psd,
+                length=args.length,
+                spacing=args.spacing,
+                seed=args.seed,
+                band=band,
+                method=args.method,
+            )
+            what = f"track of {np.size(road.heights)} samples"
+        else:
+            road = random_parallel_tracks(
+                psd,
+                length=args.length,
+                spacing=args.spacing,
+                track_width=args.track_width,
+                seed=args.seed,
+                band=band,
+            )
+            what = f"two tracks of {np.size(road.z_left)} samples, {args.track_width:g} m apart"
+        save_profile(out, road, **meta)
+    print(
+        f"{what}: S0 = {float(psd.S0):.4g} m^3, w = {float(psd.w):g}, Gd(n0) = {psd.gd0:.4g} m^3 (ISO class {psd.iso_class}), seed {args.seed}"
+    )
+    print(f"written to {out}")
+    return 0
+
+
+def _load(path: Path) -> dict[str, Any]:
+    """Lines along the road (rows), their spacing, and the grid if the file is 2-D."""
+    from vehdyn.road import read_crg
+    from vehdyn.road.grid import TwoTrackRoad, load_height_map, load_profile
+
+    if not path.is_file():
+        raise ConfigError(f"road file {path}: file not found")
+    suffix = path.suffix.lower()
+    if suffix == ".crg":
+        d = read_crg(path)
+        elev = d.elevation()
+        return {
+            "s": d.u,
+            "ds": float(d.u[1] - d.u[0]),
+            "lines": elev.T,
+            "labels": None,
+            "grid": (d.u, d.v, elev),
+            "kind": f"OpenCRG road, {elev.shape[0]} x {elev.shape[1]}",
+        }
+    if suffix == ".csv":
+        first = next(
+            (ln for ln in path.read_text().splitlines() if ln.strip() and not ln.startswith("#")),
+            "",
+        )
+        if first.split(",")[0].strip() == "s":
+            road = load_profile(path)
+            if isinstance(road, TwoTrackRoad):
+                s = np.asarray(road.x0) + np.asarray(road.dx) * np.arange(np.size(road.z_left))
+                return {
+                    "s": s,
+                    "ds": float(road.dx),
+                    "lines": np.stack([np.asarray(road.z_left), np.asarray(road.z_right)]),
+                    "labels": ["left", "right"],
+                    "grid": None,
+                    "kind": "two tracks",
+                }
+            return {
+                "s": road.s,
+                "ds": float(road.ds),
+                "lines": np.asarray(road.heights)[None, :],
+                "labels": None,
+                "grid": None,
+                "kind": "track",
+            }
+    hm = load_height_map(path)
+    z = np.asarray(hm.z)
+    return {
+        "s": hm.x,
+        "ds": float(hm.dx),
+        "lines": z.T,
+        "labels": None,
+        "grid": (hm.x, hm.y, z),
+        "kind": f"height map {z.shape[0]} x {z.shape[1]}",
+    }
+
+
+def _psd_of(data: dict[str, Any], segment: float | None) -> tuple[np.ndarray, np.ndarray]:
+    from vehdyn.road.psd import estimate_psd
+
+    ests = [estimate_psd(line, data["ds"], segment_length=segment) for line in data["lines"]]
+    return ests[0][0], np.mean([e[1] for e in ests], axis=0)
+
+
+def _inspect(args: argparse.Namespace) -> int:
+    from vehdyn.road.psd import fit_psd, iso_class_of, octave_bands
+
+    data = _load(args.file)
+    lines = data["lines"]
+    om, s = _psd_of(data, args.segment)
+    lo = max(om[0] * 4, 2 * np.pi * 0.05)
+    hi = min(om[-1] / 2, 2 * np.pi * 5.0)
+    if not lo < hi:
+        raise ConfigError(f"road inspect {args.file}: road too short to estimate its PSD")
+    fit = fit_psd(om, s, (lo, hi))
+    fit2 = fit_psd(om, s, (lo, hi), w=2.0)
+    rms = float(np.sqrt(np.mean((lines - lines.mean(axis=-1, keepdims=True)) ** 2)))
+    print(
+        f"{args.file}: {data['kind']}, spacing {data['ds']:g} m, length {data['s'][-1] - data['s'][0]:g} m"
+    )
+    print(f"  rms {1e3 * rms:.3f} mm, mean {1e3 * float(lines.mean()):.3f} mm")
+    print(
+        f"  fit over {lo:.3g} ... {hi:.3g} rad/m: S0 = {float(fit.S0):.4g} m^3, w = {float(fit.w):.3f}"
+    )
+    print(
+        f"  with w = 2: S0 = {float(fit2.S0):.4g} m^3, Gd(n0) = {fit2.gd0:.4g} m^3 -> ISO 8608 class {iso_class_of(fit2.gd0)}"
+    )
+    target = _psd(args)
+    if target is not None:
+        print(f"  against target S0 = {float(target.S0):.4g} m^3, w = {float(target.w):g}:")
+        print("    octave [rad/m]      estimate/target")
+        for a, b in octave_bands(lo, hi * 2):
+            sel = (om >= a) & (om < b)
+            if np.any(sel):
+                print(f"    {a:8.3f} - {b:8.3f}   {s[sel].mean() / target(om[sel]).mean():.3f}")
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from vehdyn.io.paths import prepare_output_dir
+    from vehdyn.plot.road import plot_profile, plot_psd, plot_surface
+    from vehdyn.plot.style import save
+
+    data = _load(args.file)
+    out = prepare_output_dir(args.out, overwrite=args.overwrite)
+    target = _psd(args)
+    files = []
+    lines = data["lines"] if data["grid"] is None else data["lines"][[len(data["lines"]) // 2]]
+    span = data["s"][-1] - data["s"][0]
+    fig = plot_profile(
+        data["s"],
+        list(lines),
+        labels=data["labels"],
+        windows=[span / 10, span / 100],
+        title=str(args.file.name),
+    )
+    files.append(save(fig, out / "profile.png"))
+    om, s = _psd_of(data, args.segment)
+    files.append(
+        save(plot_psd(om, s, target=target, title=f"PSD of {args.file.name}"), out / "psd.png")
+    )
+    if data["grid"] is not None:
+        x, y, z = data["grid"]
+        files.append(save(plot_surface(x, y, z, title=str(args.file.name)), out / "surface.png"))
+    print("plots written: " + ", ".join(str(f) for f in files))
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    return {"generate": _generate, "inspect": _inspect, "plot": _plot}[args.road_command](args)
