@@ -24,7 +24,7 @@ from typing import Any
 
 import jax.numpy as jnp
 
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.road.base import RoadSurface, Track
 
 __all__ = [
@@ -79,7 +79,7 @@ def _box(u: Any, length: Any, edge: Any) -> Any:
     return smooth_step(u, edge) - smooth_step(u - length, edge)
 
 
-class _ProfileRoad(RoadSurface, Track):
+class _ProfileRoad(RoadSurface, Track, ParamsBase):
     """A surface whose height is a profile ``p(x)``; also a Track with ``s = x``."""
 
     mu: Any
@@ -229,7 +229,7 @@ class Cleat(_ProfileRoad):
 
 
 @parameters
-class Pothole(RoadSurface, Track):
+class Pothole(RoadSurface, Track, ParamsBase):
     """Rectangular pothole of depth ``d`` on ``[x0, x0+L] × [y_c - W/2, y_c + W/2]``.
 
     ``z = -d · box_x · box_y`` with edges rounded over ``edge``.  As a Track, ``s = x`` along
@@ -262,7 +262,7 @@ class Pothole(RoadSurface, Track):
 
 
 # ------------------------------------------------------------------------------ friction patches
-class _FrictionPatch(RoadSurface):
+class _FrictionPatch(RoadSurface, ParamsBase):
     """Height and normal from ``base``; friction from the patch."""
 
     base: Any

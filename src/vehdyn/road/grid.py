@@ -27,7 +27,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.core.errors import ConfigError, ParameterError
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.road.base import RoadSurface, Track
 
 __all__ = [
@@ -155,7 +155,7 @@ class ProfileTrack(Track):
 
 
 @parameters
-class TwoTrackRoad(RoadSurface):
+class TwoTrackRoad(RoadSurface, ParamsBase):
     """Two parallel tracks (Eq. (6.1)) along ``x``, at ``y = y_left`` and ``y = y_right``.
 
     As a surface the height varies linearly in ``y`` between the tracks and keeps the nearer

@@ -112,6 +112,7 @@ def _generate(args: argparse.Namespace) -> int:
     band = tuple(args.band) if args.band else None
     meta = {"S0": float(psd.S0), "w": float(psd.w), "seed": args.seed}
     suffix = out.suffix.lower()
+    road: Any
     if args.kind == "surface":
         road = random_surface(
             psd,
