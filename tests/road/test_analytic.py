@@ -31,6 +31,9 @@ YS = np.linspace(-2.0, 2.0, 41)
 
 coords = st.floats(-50.0, 50.0, allow_nan=False)
 
+# compiled once per road type (the road is a pytree argument): keeps the examples cheap
+NORMAL = jax.jit(lambda road, x, y: road.normal(x, y))
+
 
 def test_inclined_plane_height_and_normal():
     np.testing.assert_allclose(PLANE.height(XS, YS), 0.3 + 0.08 * XS - 0.03 * YS, rtol=1e-14)
@@ -67,7 +70,7 @@ ROADS = {
 @settings(max_examples=25, deadline=None)
 @given(x=coords, y=coords)
 def test_normals_unit_length_and_upward(name, x, y):
-    n = np.asarray(ROADS[name].normal(x, y))
+    n = np.asarray(NORMAL(ROADS[name], x, y))
     assert n.shape == (3,)
     assert np.linalg.norm(n) == pytest.approx(1.0, abs=1e-12)
     assert n[2] > 0
@@ -83,7 +86,7 @@ def test_vectorised_jittable_and_differentiable(name):
     assert n.shape == (17, 3)
     mu = road.friction(x[:, None], jnp.zeros((1, 5)))
     assert mu.shape == (17, 5)
-    g = jax.vmap(jax.grad(lambda a: road.height(a, 0.1)))(x)
+    g = jax.jit(jax.vmap(jax.grad(lambda a: road.height(a, 0.1))))(x)
     assert np.all(np.isfinite(np.asarray(g)))
     h_b, _n_b = road.height_and_normal(x, 0.1)
     np.testing.assert_allclose(h_b, h, rtol=1e-14)
@@ -121,7 +124,7 @@ def test_smoothed_edges_are_c1():
     u = jnp.linspace(-0.2, 0.2, 4001)
     e = 0.1
     s = np.asarray(smooth_step(u, e))
-    ds = np.asarray(jax.vmap(jax.grad(lambda a: smooth_step(a, e)))(u))
+    ds = np.asarray(jax.jit(jax.vmap(jax.grad(lambda a: smooth_step(a, e))))(u))
     assert np.all(np.diff(s) >= 0)
     assert ds.max() == pytest.approx(np.pi / (2 * e), rel=1e-6)  # peak slope of the half sine
     assert np.max(np.abs(np.diff(ds))) < 0.02 * ds.max()  # no jump in the slope
@@ -175,3 +178,42 @@ def _mu_wet(x, y):
 def test_invalid_parameters(make, match):
     with pytest.raises(ParameterError, match=match):
         make()
+
+
+def test_track_plane_normal_eq_2_23():
+    from vehdyn.road.contact import track_plane_normal, track_point
+
+    # wheel at x = 3, y = 0.2; contact-patch half length 0.1 m, tire width 0.2 m (Eq. (2.21))
+    c = jnp.array([3.0, 0.2, 0.0])
+    left, right, front = (
+        c + jnp.array([0, 0.1, 0]),
+        c - jnp.array([0, 0.1, 0]),
+        c + jnp.array([0.1, 0, 0]),
+    )
+    # on a plane the three-point normal is the exact normal
+    n = track_plane_normal(PLANE, left, right, front)
+    np.testing.assert_allclose(n, PLANE.normal(3.0, 0.2), rtol=1e-13)
+    p = track_point(PLANE, jnp.array([1.0, 2.0, 9.0]))
+    np.testing.assert_allclose(p, [1.0, 2.0, float(PLANE.height(1.0, 2.0))])
+    # a sharp 2 cm step between R/L (x = 3) and F (x = 3.1): the plane tilts by atan(0.02/0.1)
+    step = Step(x0=3.05, step_height=0.02, edge=0.0, mu=1.0)
+    n = np.asarray(track_plane_normal(step, left, right, front))
+    assert np.linalg.norm(n) == pytest.approx(1.0)
+    assert np.arctan2(-n[0], n[2]) == pytest.approx(np.arctan(0.2), rel=1e-12)
+    assert abs(n[1]) < 1e-15
+    # batched wheels
+    nb = track_plane_normal(
+        PLANE, jnp.stack([left] * 4), jnp.stack([right] * 4), jnp.stack([front] * 4)
+    )
+    assert nb.shape == (4, 3)
+
+
+def test_batched_road_parameters():
+    # a batch of bumps (vehdyn.vary) evaluated with vmap: roads are parameter pytrees
+    from vehdyn import vary
+
+    bumps = vary(ROADS["bump"], bump_height=[0.01, 0.02, 0.05])
+    z = jax.vmap(lambda b: b.z(1.25))(bumps)
+    np.testing.assert_allclose(z, [0.01, 0.02, 0.05])
+    dz = jax.grad(lambda h: ROADS["bump"].replace(bump_height=h).z(1.1))(0.05)
+    assert float(dz) == pytest.approx(0.5 * (1 - np.cos(2 * np.pi * 0.2)))

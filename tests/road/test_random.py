@@ -78,8 +78,8 @@ def test_isotropic_coherence_limits():
     assert isotropic_coherence(1.0 / 1.5, 1.5, 2.0) == pytest.approx(0.6019072302, rel=1e-8)
 
 
-def _msc_octaves(a, b, ds, width, w, lo, hi):
-    n, c = coherence(a, b, fs=1 / ds, nperseg=1024)
+def _msc_octaves(a, b, ds, width, w, lo, hi, nperseg):
+    n, c = coherence(a, b, fs=1 / ds, nperseg=nperseg)
     om = 2 * np.pi * n
     est, model = [], []
     for x, y in octave_bands(lo, hi):
@@ -95,9 +95,9 @@ def test_parallel_tracks_coherence_matches_model():
     zl, zr = np.asarray(road.z_left), np.asarray(road.z_right)
     # both tracks carry the same mean square (expected value; 10 % for one 4 km realisation)
     assert np.var(zr) == pytest.approx(np.var(zl), rel=0.1)
-    est, model = _msc_octaves(zl, zr, DS, b, 2.0, 0.25, 16.0)
-    # magnitude-squared coherence from ~150 Welch segments: std and bias about 0.05;
-    # 0.1 absolute is two of them
+    est, model = _msc_octaves(zl, zr, DS, b, 2.0, 0.25, 16.0, 2048)
+    # magnitude-squared coherence from ~80 Welch segments of 102 m: bias and scatter of the
+    # estimator about 0.03 (largest deviation over seeds 0-11: 0.07); 0.1 absolute
     np.testing.assert_array_less(np.abs(est - model), 0.1)
     ind = random_parallel_tracks(
         PSD_C, length=400.0, spacing=DS, track_width=b, seed=8, coherence="independent"
@@ -117,19 +117,24 @@ def _row_psd(rows, d, nper):
 @pytest.fixture(scope="module")
 def square_surface():
     # 0.2 m grid: Ω_max = 15.7 rad/m; the annulus cut lowers a line PSD at 4 rad/m by 3 %
-    return random_surface(PSD_C, length=102.4, width=102.4, spacing=0.2, seed=3)
+    return random_surface(PSD_C, length=204.8, width=204.8, spacing=0.2, seed=3)
 
 
 def test_isotropic_surface_same_psd_along_x_y_and_45deg(square_surface):
     z = np.asarray(square_surface.z)
-    ox, sx = _row_psd(z.T, 0.2, 256)  # lines along x (z[:, j])
-    oy, sy = _row_psd(z, 0.2, 256)  # lines along y
-    diag = np.array([np.diagonal(np.roll(z, -k, axis=1)) for k in range(0, z.shape[1], 2)])
-    od, sd = _row_psd(diag, 0.2 * np.sqrt(2.0), 256)  # lines at 45°, exactly on grid nodes
-    # octaves from 0.25 rad/m (2 Welch bins of a 51 m segment in the lowest) to 4 rad/m
-    rx = band_ratios(ox, sx, PSD_C, 0.25, 4.0)
-    ry = band_ratios(oy, sy, PSD_C, 0.25, 4.0)
-    rd = band_ratios(od, sd, PSD_C, 0.25, 4.0)
+    ox, sx = _row_psd(z.T, 0.2, 512)  # lines along x (z[:, j])
+    oy, sy = _row_psd(z, 0.2, 512)  # lines along y
+    # lines at 45° through grid nodes z[i, (i + k) mod n]: the FFT surface is periodic, so a
+    # wrapped diagonal is a straight line on it
+    n = z.shape[0]
+    i = np.arange(n)
+    diag = z[i[None, :], (i[None, :] + np.arange(0, n, 4)[:, None]) % n]
+    od, sd = _row_psd(diag, 0.2 * np.sqrt(2.0), 512)
+    # octaves 0.5 ... 4 rad/m: below 0.5 rad/m a 205 m square holds too few independent long
+    # waves (the octave 0.25-0.5 scatters by up to 20-30 % between seeds: finite size, no bias)
+    rx = band_ratios(ox, sx, PSD_C, 0.5, 4.0)
+    ry = band_ratios(oy, sy, PSD_C, 0.5, 4.0)
+    rd = band_ratios(od, sd, PSD_C, 0.5, 4.0)
     for r in (rx, ry, rd):
         np.testing.assert_array_less(np.abs(r - 1.0), 0.2)
     np.testing.assert_array_less(np.abs(rx / ry - 1.0), 0.2)
@@ -137,17 +142,17 @@ def test_isotropic_surface_same_psd_along_x_y_and_45deg(square_surface):
 
 
 def test_surface_strip_psd_and_coherence_agree_with_track_model():
-    # a 4 m wide strip: the along-x PSD matches Eq. (6.9) and two lines 1.5 m apart have the
-    # coherence of the two-track model (the same isotropic theory, two implementations)
-    s = random_surface(PSD_C, length=800.0, width=4.0, spacing=DS, seed=4)
+    # a 4 m wide strip (41 grid lines across): the along-x PSD matches Eq. (6.9) and two lines
+    # 1.5 m apart have the coherence of the two-track model (one theory, two implementations)
+    s = random_surface(PSD_C, length=2000.0, width=4.0, spacing=0.1, seed=4)
     rows = np.asarray(s.z).T
-    om, ss = _row_psd(rows, DS, 4096)
-    r = band_ratios(om, ss, PSD_C, 0.25, 16.0)
+    om, ss = _row_psd(rows, 0.1, 2048)
+    r = band_ratios(om, ss, PSD_C, 0.25, 8.0)
+    # largest octave deviation over seeds 0-11: 12 %
     np.testing.assert_array_less(np.abs(r - 1.0), 0.2)
-    # from 0.5 rad/m: the lowest octave of a 51 m segment (2 bins) scatters too much on 800 m
-    est, model = _msc_octaves(rows[10], rows[40], DS, 1.5, 2.0, 0.5, 16.0)
-    # ~30 Welch segments: coherence bias and scatter up to about 0.05-0.1
-    np.testing.assert_array_less(np.abs(est - model), 0.12)
+    est, model = _msc_octaves(rows[5], rows[20], 0.1, 1.5, 2.0, 0.25, 8.0, 1024)
+    # ~40 Welch segments: estimator bias up to 0.06, largest deviation over seeds 0-11: 0.10
+    np.testing.assert_array_less(np.abs(est - model), 0.15)
 
 
 @pytest.mark.parametrize(

@@ -7,7 +7,8 @@ road can be a field of a model's parameter set, batched and differentiated like 
 * :mod:`vehdyn.road.grid` -- sampled profiles, two parallel tracks, height maps, files;
 * :mod:`vehdyn.road.psd` -- Eq. (6.9), ISO 8608 classes, PSD estimates and fits;
 * :mod:`vehdyn.road.random` -- random profiles, parallel tracks and isotropic surfaces;
-* :mod:`vehdyn.road.crg` -- OpenCRG files.
+* :mod:`vehdyn.road.crg` -- OpenCRG files;
+* :mod:`vehdyn.road.contact` -- track points and the three-point track plane (Eqs. (2.13), (2.23)).
 """
 
 from vehdyn.road.analytic import (
@@ -23,6 +24,7 @@ from vehdyn.road.analytic import (
     Step,
 )
 from vehdyn.road.base import FlatRoad, RoadSurface, Track, TrackView
+from vehdyn.road.contact import track_plane_normal, track_point
 from vehdyn.road.crg import CRGData, read_crg, write_crg
 from vehdyn.road.grid import (
     HeightMap,
@@ -90,5 +92,7 @@ __all__ = [
     "s0_to_gd0",
     "save_height_map",
     "save_profile",
+    "track_plane_normal",
+    "track_point",
     "write_crg",
 ]
