@@ -16,8 +16,11 @@ def smooth_z(u, v):
 
 
 # LDFI (20 characters) keeps ~15 significant digits; LRFI (10 characters) resolves about 1e-7 m
-# at centimetre heights: tolerances of the format, not of the reader
-@pytest.mark.parametrize(("fmt", "atol"), [("LDFI", 1e-16), ("LRFI", 1e-6)])
+# at centimetre heights; KRBI is float32 (7 digits: 1e-7 m at the 0.5 m reference-line
+# elevation), KDBI float64: tolerances of the formats
+@pytest.mark.parametrize(
+    ("fmt", "atol"), [("LDFI", 1e-16), ("LRFI", 1e-6), ("KDBI", 0.0), ("KRBI", 1e-7)]
+)
 def test_round_trip(tmp_path, fmt, atol):
     rng = np.random.default_rng(0)
     z = rng.normal(0, 0.01, (NU, V.size))
@@ -110,7 +113,8 @@ def test_numbered_long_sections_centred(tmp_path):
             + " 0.0 0.0 0.0\n" * 2,
             "must define REFERENCE_LINE_INCREMENT",
         ),
-        (CRG_HEADER.replace("#:LRFI", "#:KRBI") + "xx\n", "data format KRBI is not supported"),
+        (CRG_HEADER.replace("#:LRFI", "#:XXXX") + "xx\n", "data format XXXX is not supported"),
+        (CRG_HEADER.replace("#:LRFI", "#:KRBI") + "xx\n", "do not hold 2 cross sections"),
         (
             CRG_HEADER + " 0.0000000   abc     0.0000000\n" * 2,
             r"data row 1, channel 2: 'abc' is not a number",
@@ -129,3 +133,28 @@ def test_malformed_files(tmp_path, text, match):
     p.write_text(text)
     with pytest.raises(ConfigError, match=match):
         read_crg(p)
+
+
+def test_missing_values_filled_from_the_nearest_long_section(tmp_path):
+    p = tmp_path / "m.crg"
+    p.write_text(
+        CRG_HEADER
+        + " 0.0100000 0.0200000 *missing*\n *missing* 0.0500000 0.0600000\n"
+        + " 0.0100000 0.0200000 0.0300000\n"
+    )
+    with pytest.raises(ConfigError, match="missing='nearest'"):
+        read_crg(p)
+    d = read_crg(p, missing="nearest")
+    np.testing.assert_allclose(d.z, [[0.01, 0.02, 0.02], [0.05, 0.05, 0.06], [0.01, 0.02, 0.03]])
+
+
+def test_binary_padding_and_row_count(tmp_path):
+    # 3 channels x 5 rows of float32 = 60 bytes: padded with NaN to one 80-byte record; without
+    # REFERENCE_LINE_END_U the all-NaN padding is not taken for a cross section
+    z = np.arange(15, dtype=float).reshape(5, 3) * 1e-3
+    path = write_crg(tmp_path / "b.crg", 0.0, 1.0, [-0.5, 0.0, 0.5], z, fmt="KRBI")
+    text = path.read_bytes()
+    assert (len(text) - text.index(b"$" * 20 + b"\n") - 21) % 80 == 0
+    stripped = text.replace(b"REFERENCE_LINE_END_U = 4.0\n", b"")
+    (tmp_path / "c.crg").write_bytes(stripped)
+    np.testing.assert_allclose(read_crg(tmp_path / "c.crg").z, z, rtol=1e-7)

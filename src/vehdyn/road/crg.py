@@ -13,6 +13,9 @@ Supported here:
   comments (``*`` in column 1) and inline comments (``!``) in the header;
 * the plain-text data formats ``LRFI`` (10-character fields, up to 8 per record) and ``LDFI``
   (20 characters, up to 4), rows wrapped over several records, ``*...`` placeholders as NaN;
+* the binary formats ``KRBI`` / ``KDBI`` (big-endian float32 / float64 after the ``$$$$``
+  line, NaN-padded 80-byte records; the number of cross sections from
+  ``REFERENCE_LINE_END_U`` or, without it, the data length);
 * channels ``reference line phi``, ``reference line slope``, ``reference line banking``,
   ``long section at v = X`` and ``long section N`` (with ``LONG_SECTION_V_RIGHT/LEFT`` or
   ``_INCREMENT``, or centred on the reference line);
@@ -20,10 +23,15 @@ Supported here:
   ``x_{i+1} = x_i + du cos((φ_i + φ_{i+1})/2)``; elevation
   ``z = REFERENCE_LINE_START_Z + ∫ slope du + v · banking + z_grid(u, v)``.
 
-Not supported (raise a clear error or are ignored, as noted): the binary formats ``KRBI`` and
-``KDBI`` (error); missing values inside the elevation grid (error: OpenCRG tools fill them by
-their border options); ``$ROAD_CRG_OPTS`` and ``$ROAD_CRG_MODS`` (ignored, logged);
-``$ROAD_CRG_FILE`` references (error); WGS84 / map projection data (ignored).
+Missing elevation values are an error unless ``read_crg(..., missing="nearest")`` (fill from
+the nearest valid value of the same cross section; OpenCRG tools have their own border
+options, which are not reproduced).
+
+Not supported (raise a clear error or are ignored, as noted): ``$ROAD_CRG_OPTS`` and
+``$ROAD_CRG_MODS`` (ignored, logged); ``$ROAD_CRG_FILE`` references (error); WGS84 / map
+projection data (ignored); virtual channels ``U:`` (ignored).  The binary reader follows the
+specification text; it has been checked against files written here, not against files of
+other tools.
 
 :func:`read_crg` returns a :class:`CRGData`; ``.surface(spacing)`` samples it onto a
 Cartesian :class:`~vehdyn.road.grid.HeightMap` (exact on the grid nodes for a straight reference
@@ -50,6 +58,7 @@ log = logging.getLogger(__name__)
 
 _FIELD_WIDTH = {"LRFI": 10, "LDFI": 20}
 _PER_RECORD = {"LRFI": 8, "LDFI": 4}
+_BINARY = {"KRBI": ">f4", "KDBI": ">f8"}  # IEEE big endian, 80-byte records
 _V_AT = re.compile(r"^long section at v\s*=\s*([-+0-9.eE]+)\s*,\s*m$", re.IGNORECASE)
 _V_NUM = re.compile(r"^long section\s+(\d+)\s*,\s*m$", re.IGNORECASE)
 
@@ -157,8 +166,16 @@ def _header_value(text: str) -> str:
     return text.split("!", 1)[0].strip()
 
 
-def read_crg(path: str | Path) -> CRGData:
-    """Read an OpenCRG file in the plain-text formats LRFI / LDFI (see module docstring)."""
+def read_crg(path: str | Path, *, missing: str = "error") -> CRGData:
+    """Read an OpenCRG file (formats LRFI, LDFI, KRBI, KDBI; see module docstring).
+
+    ``missing``: what to do with missing elevation values (``*...`` fields or NaN):
+    ``"error"`` (default) refuses the file naming the first one; ``"nearest"`` replaces each
+    by the nearest valid value of its cross section (a vehdyn choice, documented in
+    ``docs/road.md``; a cross section without any valid value is still an error).
+    """
+    if missing not in ("error", "nearest"):
+        raise ConfigError(f"read_crg missing = {missing!r}: expected 'error' or 'nearest'")
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"CRG file {path}: file not found")
@@ -237,16 +254,55 @@ def read_crg(path: str | Path) -> CRGData:
         raise ConfigError(f"CRG file {path}: section ${section} is not terminated by a '$' line")
     if not channels:
         raise ConfigError(f"CRG file {path}: no data channels (D: lines in $KD_Definition)")
-    if fmt not in _FIELD_WIDTH:
+    if fmt not in _FIELD_WIDTH and fmt not in _BINARY:
         raise ConfigError(
-            f"CRG file {path}: data format {fmt} is not supported (supported: LRFI, LDFI plain text)"
+            f"CRG file {path}: data format {fmt} is not supported (supported: LRFI, LDFI, KRBI, KDBI)"
         )
     if "REFERENCE_LINE_INCREMENT" not in params:
         raise ConfigError(f"CRG file {path}: $ROAD_CRG must define REFERENCE_LINE_INCREMENT")
     if data_start is None:
         raise ConfigError(f"CRG file {path}: no road data found after the header")
-    values = _parse_data(path, lines[data_start:], fmt, len(channels))
-    return _assemble(path, values, channels, params, "\n".join(comment).strip())
+    if fmt in _BINARY:
+        values = _parse_binary(path, fmt, len(channels), params)
+    else:
+        values = _parse_data(path, lines[data_start:], fmt, len(channels))
+    return _assemble(path, values, channels, params, "\n".join(comment).strip(), missing)
+
+
+def _parse_binary(path: Path, fmt: str, n_ch: int, params: dict[str, float]) -> np.ndarray:
+    """Binary road data: a stream of big-endian numbers after the ``$$$$`` line, NaN-padded."""
+    raw = path.read_bytes()
+    mark = raw.find(b"\n$$$$")
+    end = raw.find(b"\n", mark + 1) if mark >= 0 else -1
+    if end < 0:
+        raise ConfigError(f"CRG file {path}: binary data must follow a '$$$$' line")
+    dtype = np.dtype(_BINARY[fmt])
+    data = raw[end + 1 :]
+    n_val = len(data) // dtype.itemsize
+    flat = np.frombuffer(data[: n_val * dtype.itemsize], dtype=dtype).astype(float)
+    if "REFERENCE_LINE_END_U" in params:
+        n_rows = (
+            round(
+                (params["REFERENCE_LINE_END_U"] - params.get("REFERENCE_LINE_START_U", 0.0))
+                / params["REFERENCE_LINE_INCREMENT"]
+            )
+            + 1
+        )
+    else:
+        n_rows = n_val // n_ch
+        while n_rows > 0 and np.all(np.isnan(flat[(n_rows - 1) * n_ch : n_rows * n_ch])):
+            n_rows -= 1  # rows of record padding
+    if n_rows < 2 or n_rows * n_ch > n_val:
+        raise ConfigError(
+            f"CRG file {path}: {n_val} binary values do not hold {max(n_rows, 2)} cross sections "
+            f"of {n_ch} channels ({fmt})"
+        )
+    if not np.all(np.isnan(flat[n_rows * n_ch :])):
+        raise ConfigError(
+            f"CRG file {path}: {n_val - n_rows * n_ch} values after the last cross section are "
+            "not NaN padding"
+        )
+    return flat[: n_rows * n_ch].reshape(n_rows, n_ch)
 
 
 def _parse_data(path: Path, lines: list[str], fmt: str, n_ch: int) -> np.ndarray:
@@ -283,8 +339,26 @@ def _parse_data(path: Path, lines: list[str], fmt: str, n_ch: int) -> np.ndarray
     return np.array(rows, float)
 
 
+def _fill_nearest(path: Path, z: np.ndarray, v: np.ndarray) -> np.ndarray:
+    z = z.copy()
+    for i, row in enumerate(z):
+        ok = np.isfinite(row)
+        if not ok.any():
+            raise ConfigError(f"CRG file {path}: cross section {i + 1} has no valid elevation")
+        if not ok.all():
+            idx = np.flatnonzero(ok)
+            near = idx[np.argmin(np.abs(v[:, None] - v[idx][None, :]), axis=1)]
+            z[i] = row[near]
+    return z
+
+
 def _assemble(
-    path: Path, values: np.ndarray, channels: list[str], params: dict[str, float], comment: str
+    path: Path,
+    values: np.ndarray,
+    channels: list[str],
+    params: dict[str, float],
+    comment: str,
+    missing: str = "error",
 ) -> CRGData:
     n_u = values.shape[0]
     phi = slope = banking = None
@@ -336,12 +410,14 @@ def _assemble(
     z = values[:, np.asarray(cols)[order]]
     if len(v) < 2 or np.any(np.diff(v) <= 0):
         raise ConfigError(f"CRG file {path}: expected at least 2 long sections at distinct v")
+    if missing == "nearest":
+        z = _fill_nearest(path, z, v)
     bad = np.argwhere(~np.isfinite(z))
     if bad.size:
         i, j = bad[0]
         raise ConfigError(
             f"CRG file {path}: {len(bad)} missing elevation values (first at cross section "
-            f"{i + 1}, v = {v[j]:g} m); missing values inside the grid are not supported"
+            f"{i + 1}, v = {v[j]:g} m); read with missing='nearest' to fill them"
         )
     du = params["REFERENCE_LINE_INCREMENT"]
     if not du > 0:
@@ -412,15 +488,16 @@ def write_crg(
     comment: str = "written by vehdyn",
     fmt: str = "LDFI",
 ) -> Path:
-    """Write an OpenCRG plain-text file (``fmt`` ``"LDFI"``: 20-character doubles, or ``"LRFI"``).
+    """Write an OpenCRG file: ``fmt`` ``"LDFI"`` (20-character doubles), ``"LRFI"`` (10
+    characters), or binary ``"KDBI"`` / ``"KRBI"`` (big-endian double / single precision).
 
     ``z`` has shape ``(n_u, len(v))``; ``phi``, ``slope``, ``banking`` (shape ``(n_u,)``) are
     written as reference-line channels when given.
     """
     path = Path(path)
     fmt = fmt.upper()
-    if fmt not in _FIELD_WIDTH:
-        raise ConfigError(f"CRG writer format {fmt!r}: expected 'LDFI' or 'LRFI'")
+    if fmt not in _FIELD_WIDTH and fmt not in _BINARY:
+        raise ConfigError(f"CRG writer format {fmt!r}: expected 'LDFI', 'LRFI', 'KDBI' or 'KRBI'")
     v = np.asarray(v, float)
     z = np.asarray(z, float)
     n_u = z.shape[0]
@@ -438,7 +515,6 @@ def write_crg(
         cols.append(z[:, j])
         names.append(f"long section at v = {vj:.6f},m")
     data = np.column_stack(cols)
-    width, per = _FIELD_WIDTH[fmt], _PER_RECORD[fmt]
     out = ["$CT", *comment.splitlines(), "$", "$ROAD_CRG"]
     out += [
         f"REFERENCE_LINE_START_U = {u0!r}",
@@ -454,8 +530,19 @@ def write_crg(
         "$",
         "$" * 20,
     ]
+    header = ("\n".join(out) + "\n").encode("latin-1")
+    if fmt in _BINARY:
+        dtype = np.dtype(_BINARY[fmt])
+        flat = data.astype(dtype).ravel()
+        per_rec = 80 // dtype.itemsize
+        pad = (-flat.size) % per_rec
+        flat = np.concatenate([flat, np.full(pad, np.nan)]).astype(dtype)  # big endian
+        path.write_bytes(header + flat.tobytes())
+        return path
+    width, per = _FIELD_WIDTH[fmt], _PER_RECORD[fmt]
+    rows = []
     for row in data:
         for k in range(0, row.size, per):
-            out.append("".join(_fmt_field(x, width) for x in row[k : k + per]))
-    path.write_text("\n".join(out) + "\n", encoding="latin-1")
+            rows.append("".join(_fmt_field(x, width) for x in row[k : k + per]))
+    path.write_bytes(header + ("\n".join(rows) + "\n").encode("latin-1"))
     return path

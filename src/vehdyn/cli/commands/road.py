@@ -74,11 +74,23 @@ def configure(p: argparse.ArgumentParser) -> None:
     )
     _add_psd_args(ins, required=False)
     ins.add_argument(
+        "--missing",
+        choices=("error", "nearest"),
+        default="error",
+        help="missing values in a .crg file: refuse, or fill from the nearest long section",
+    )
+    ins.add_argument(
         "--segment", type=float, help="Welch segment length [m] (default: 1/8 of the road)"
     )
     pl = sub.add_parser("plot", help="plot profile, PSD and surface of a road file")
     pl.add_argument("file", type=Path)
     _add_psd_args(pl, required=False)
+    pl.add_argument(
+        "--missing",
+        choices=("error", "nearest"),
+        default="error",
+        help="missing values in a .crg file: refuse, or fill from the nearest long section",
+    )
     pl.add_argument("--segment", type=float, help="Welch segment length [m]")
     pl.add_argument("--out", type=Path, required=True, help="output folder for the PNG files")
     pl.add_argument(
@@ -169,7 +181,7 @@ def _generate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _load(path: Path) -> dict[str, Any]:
+def _load(path: Path, missing: str = "error") -> dict[str, Any]:
     """Lines along the road (rows), their spacing, and the grid if the file is 2-D."""
     from vehdyn.road import read_crg
     from vehdyn.road.grid import TwoTrackRoad, load_height_map, load_profile
@@ -178,7 +190,7 @@ def _load(path: Path) -> dict[str, Any]:
         raise ConfigError(f"road file {path}: file not found")
     suffix = path.suffix.lower()
     if suffix == ".crg":
-        d = read_crg(path)
+        d = read_crg(path, missing=missing)
         elev = d.elevation()
         return {
             "s": d.u,
@@ -235,7 +247,7 @@ def _psd_of(data: dict[str, Any], segment: float | None) -> tuple[np.ndarray, np
 def _inspect(args: argparse.Namespace) -> int:
     from vehdyn.road.psd import fit_psd, iso_class_of, octave_bands
 
-    data = _load(args.file)
+    data = _load(args.file, args.missing)
     lines = data["lines"]
     om, s = _psd_of(data, args.segment)
     lo = max(om[0] * 4, 2 * np.pi * 0.05)
@@ -271,7 +283,7 @@ def _plot(args: argparse.Namespace) -> int:
     from vehdyn.plot.road import plot_profile, plot_psd, plot_surface
     from vehdyn.plot.style import save
 
-    data = _load(args.file)
+    data = _load(args.file, args.missing)
     out = prepare_output_dir(args.out, overwrite=args.overwrite)
     target = _psd(args)
     files = []
