@@ -311,11 +311,7 @@ def random_surface(
     the line PSD as ``Ω → Ω_max``; for ``w = 2`` by the factor ``sqrt(1 - (Ω/Ω_max)²)``).
     """
     nx = _check_geometry(length, spacing)
-    ny = _check_geometry(width, spacing, "width") if width / spacing >= 15 else None
-    if ny is None:
-        raise ParameterError(
-            f"road width = {width:g} m at spacing {spacing:g} m: expected at least 16 samples"
-        )
+    ny = _check_geometry(width, spacing, "width")
     band = _check_band(band, max(length, width), spacing)
     w = float(psd.w)
     c = isotropic_spectrum_constant(psd)
