@@ -101,3 +101,18 @@ def test_octave_bands():
 def test_invalid_input_messages(call, match):
     with pytest.raises(ParameterError, match=match):
         call()
+
+
+def test_estimate_psd_normalisation_parseval():
+    # a sine of amplitude A has mean square A²/2; the estimate integrated over Ω must return it
+    # (checks the n -> Ω conversion of the estimator independently of the generator)
+    from vehdyn.road.psd import estimate_psd
+
+    ds, a = 0.05, 0.01
+    s = ds * np.arange(40000)
+    z = a * np.sin(2.0 * np.pi * s / 3.7)
+    om, sz = estimate_psd(z, ds, segment_length=200.0)
+    d_om = om[1] - om[0]
+    # Hann window: the line's power is spread over a few bins, the sum keeps it (0.5 %)
+    assert np.sum(sz) * d_om == pytest.approx(a**2 / 2, rel=5e-3)
+    assert om[np.argmax(sz)] == pytest.approx(2 * np.pi / 3.7, abs=d_om)
