@@ -168,3 +168,19 @@ def test_invalid_generation_input(kwargs, match):
     args = {"length": 100.0, "spacing": 0.1, "seed": 1} | kwargs
     with pytest.raises(ParameterError, match=match):
         random_profile(PSD_C, **args)
+
+
+@pytest.mark.parametrize("w", [1.5, 2.0, 3.0])
+def test_isotropic_spectrum_integrates_to_the_line_psd(w):
+    # 2 ∫ Φ(Ω, η) dη over all η = S_zz(Ω) of Eq. (6.9), with Φ = C |κ|^-(w+1); the cell
+    # integrals of random_surface sum to it (band wide enough not to cut the line)
+    from vehdyn.road.random import _line_integral, isotropic_spectrum_constant
+
+    psd = RoughnessPSD(S0=7e-6, w=w)
+    c = isotropic_spectrum_constant(psd)
+    omega = np.array([0.3, 1.0, 4.0])
+    edges = np.concatenate([-np.geomspace(1e6, 1e-4, 400), np.geomspace(1e-4, 1e6, 400)])
+    cells = _line_integral(omega[:, None], edges[None, :-1], edges[None, 1:], (1e-3, 1e7), w)
+    np.testing.assert_allclose(2 * c * cells.sum(axis=1), psd(omega), rtol=1e-6)
+    if w == 2.0:  # closed form: ∫ (Ω² + η²)^(-3/2) dη = 2/Ω²
+        np.testing.assert_allclose(cells.sum(axis=1), 2 / omega**2, rtol=1e-6)

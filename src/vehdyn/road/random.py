@@ -272,17 +272,12 @@ def _line_integral(kx: Any, a: Any, b: Any, band: tuple[float, float], w: float)
         return np.where(kx > 0, f_pos, f_zero)
 
     total = np.zeros(np.broadcast_shapes(np.shape(kx), np.shape(a), np.shape(b)))
-    for sgn in (1.0, -1.0):  # the positive and the negative η range
-        p = (
-            np.clip(sgn * np.asarray(a), eta_lo, eta_hi)
-            if sgn > 0
-            else np.clip(-np.asarray(b), eta_lo, eta_hi)
-        )
-        q = (
-            np.clip(sgn * np.asarray(b), eta_lo, eta_hi)
-            if sgn > 0
-            else np.clip(-np.asarray(a), eta_lo, eta_hi)
-        )
+    a = np.asarray(a, float)
+    b = np.asarray(b, float)
+    # [a, b] against the positive range [eta_lo, eta_hi] and (mirrored) the negative one
+    for lo_end, hi_end in ((a, b), (-b, -a)):
+        p = np.clip(lo_end, eta_lo, eta_hi)
+        q = np.clip(hi_end, eta_lo, eta_hi)
         seg = q > p
         with np.errstate(invalid="ignore"):
             val = antideriv(np.where(seg, q, 1.0)) - antideriv(np.where(seg, p, 1.0))
