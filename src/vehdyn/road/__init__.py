@@ -8,6 +8,7 @@ road can be a field of a model's parameter set, batched and differentiated like 
 * :mod:`vehdyn.road.psd` -- Eq. (6.9), ISO 8608 classes, PSD estimates and fits;
 * :mod:`vehdyn.road.random` -- random profiles, parallel tracks and isotropic surfaces;
 * :mod:`vehdyn.road.crg` -- OpenCRG files;
+* :mod:`vehdyn.road.obstacle_track` -- the random single-obstacle track of section 5.3.2;
 * :mod:`vehdyn.road.contact` -- track points and the three-point track plane (Eqs. (2.13), (2.23)).
 """
 
@@ -35,6 +36,7 @@ from vehdyn.road.grid import (
     save_height_map,
     save_profile,
 )
+from vehdyn.road.obstacle_track import ObstacleTrack, notes_track, random_obstacle_track
 from vehdyn.road.psd import (
     ISO_CLASSES,
     RoughnessPSD,
@@ -65,6 +67,7 @@ __all__ = [
     "MuFunction",
     "MuSplit",
     "MuZone",
+    "ObstacleTrack",
     "Pothole",
     "ProfileTrack",
     "Ramp",
@@ -85,6 +88,8 @@ __all__ = [
     "isotropic_coherence",
     "load_height_map",
     "load_profile",
+    "notes_track",
+    "random_obstacle_track",
     "random_parallel_tracks",
     "random_profile",
     "random_surface",
