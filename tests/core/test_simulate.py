@@ -177,6 +177,33 @@ def test_non_finite_states_are_reported_by_name_and_time() -> None:
     assert batch.failure_messages()[0].startswith("variant 1:")
 
 
+def test_failure_refined_to_the_exact_step_with_decimation() -> None:
+    # the check runs once per saved block; simulate() re-steps the failing block to find the
+    # exact step, so decimated and undecimated runs report the same step and states
+    p = BlowUpParams(k=2.0)
+    x0 = {"calm": 1.0, "wild": 1.0}
+    exact = simulate(BLOW_UP, p, x0, None, t_end=1.0, dt=1e-3)
+    for se in (10, 50):
+        dec = simulate(BLOW_UP, p, x0, None, t_end=1.0, dt=1e-3, save_every=se)
+        assert int(dec.fail_step) == int(exact.fail_step)
+        np.testing.assert_array_equal(dec.fail_mask, exact.fail_mask)
+        assert np.all(np.isfinite(dec.x))
+    batch = simulate_batch(
+        BLOW_UP,
+        vary(p, k=[2.0, 0.1, 4.0]),
+        [1.0, 1.0],
+        None,
+        t_end=1.0,
+        dt=1e-3,
+        save_every=25,
+        batch_params=True,
+    )
+    single4 = simulate(BLOW_UP, p.replace(k=4.0), x0, None, t_end=1.0, dt=1e-3)
+    np.testing.assert_array_equal(
+        batch.fail_step, [int(exact.fail_step), -1, int(single4.fail_step)]
+    )
+
+
 def test_jit_of_user_cost_over_simulate() -> None:
     @jax.jit
     def cost(c: jax.Array) -> jax.Array:

@@ -38,7 +38,14 @@ REFERENCE_METHODS = {"reference": "DOP853", "reference_radau": "Radau"}
 
 
 class Trajectory(NamedTuple):
-    """Raw arrays of one run (a pytree; what :func:`make_simulator`'s function returns)."""
+    """Raw arrays of one run (a pytree; what :func:`make_simulator`'s function returns).
+
+    ``fail_step`` is ``-1`` for a finite run; otherwise the last step of the saved block in
+    which a state became non-finite (the run is frozen at that block's start, and ``fail_mask``
+    marks the states non-finite at the block's end).  :func:`simulate` refines it to the exact
+    step ``k`` whose state ``x_k`` is the first non-finite one, and the states that failed
+    first.
+    """
 
     t: Any
     x: Any
@@ -85,19 +92,7 @@ def make_simulator(
     (see :func:`~vehdyn.core.inputs.as_input_source`).  ``stiff_states`` (names) restricts the
     implicit part of ``"semi_implicit_euler"`` to those states.
     """
-    if method not in STEPPERS:
-        raise SimulationError(
-            f"method = {method!r}: expected one of {', '.join(STEPPERS)} "
-            f"(or {', '.join(REFERENCE_METHODS)} through simulate())"
-        )
-    stepper = STEPPERS[method][0]
-    if stiff_states is not None:
-        if method != "semi_implicit_euler":
-            raise SimulationError(
-                f"stiff_states given with method = {method!r}: expected 'semi_implicit_euler'"
-            )
-        idx = tuple(model.states.index(n) for n in stiff_states)
-        stepper = functools.partial(semi_implicit_euler_step, stiff=idx)
+    stepper = _stepper(model, method, stiff_states)
     _, n_save = time_grid(t_end, dt, save_every, t0)
 
     def run(p: Any, x0: Any, source: InputSource) -> Trajectory:
@@ -107,19 +102,20 @@ def make_simulator(
             return model.rhs(t, x, source(t), p)
 
         def one_step(carry: tuple, _: Any) -> tuple[tuple, None]:
-            x, k, fail_step, fail_mask = carry
-            t = t0 + k * dt
-            x_new = stepper(f, t, x, dt)
-            finite = jnp.isfinite(x_new)
-            newly_failed = (fail_step < 0) & ~jnp.all(finite)
-            fail_step = jnp.where(newly_failed, k + 1, fail_step)
-            fail_mask = jnp.where(newly_failed, ~finite, fail_mask)
-            x_next = jnp.where(fail_step >= 0, x, x_new)
-            return (x_next, k + 1, fail_step, fail_mask), None
+            x, k = carry
+            return (stepper(f, t0 + k * dt, x, dt), k + 1), None
 
         def block(carry: tuple, _: Any) -> tuple[tuple, Any]:
-            carry, _ = jax.lax.scan(one_step, carry, None, length=save_every)
-            return carry, carry[0]
+            # the finiteness check runs once per saved block, not per step (measured ~10 % of
+            # a small model's step time); simulate() refines a failure to the exact step
+            x, k, fail_step, fail_mask = carry
+            (x_end, k_end), _ = jax.lax.scan(one_step, (x, k), None, length=save_every)
+            finite = jnp.isfinite(x_end)
+            newly_failed = (fail_step < 0) & ~jnp.all(finite)
+            fail_step = jnp.where(newly_failed, k_end, fail_step)
+            fail_mask = jnp.where(newly_failed, ~finite, fail_mask)
+            x_next = jnp.where(fail_step >= 0, x, x_end)
+            return (x_next, k_end, fail_step, fail_mask), x_next
 
         carry0 = (x0, jnp.asarray(0), jnp.asarray(-1), jnp.zeros(x0.shape, dtype=bool))
         carry, xs = jax.lax.scan(block, carry0, None, length=n_save)
@@ -131,6 +127,91 @@ def make_simulator(
         return Trajectory(t_all, x_all, u_all, y_all, carry[2], carry[3])
 
     return run
+
+
+def _stepper(
+    model: Model, method: str, stiff_states: tuple[str, ...] | None
+) -> Callable[[Any, Any, Any, Any], Any]:
+    if method not in STEPPERS:
+        raise SimulationError(
+            f"method = {method!r}: expected one of {', '.join(STEPPERS)} "
+            f"(or {', '.join(REFERENCE_METHODS)} through simulate())"
+        )
+    if stiff_states is None:
+        return STEPPERS[method][0]
+    if method != "semi_implicit_euler":
+        raise SimulationError(
+            f"stiff_states given with method = {method!r}: expected 'semi_implicit_euler'"
+        )
+    idx = tuple(model.states.index(n) for n in stiff_states)
+    return functools.partial(semi_implicit_euler_step, stiff=idx)
+
+
+@functools.lru_cache(maxsize=64)
+def _block_steps(
+    model: Model,
+    method: str,
+    dt: float,
+    t0: float,
+    n: int,
+    stiff_states: tuple[str, ...] | None,
+) -> Callable[..., Any]:
+    """Jitted ``(p, x, k0, source) -> states after each of n steps`` (failure refinement)."""
+    stepper = _stepper(model, method, stiff_states)
+
+    def run(p: Any, x: Any, k0: Any, source: InputSource) -> Any:
+        def f(t: Any, y: Any) -> Any:
+            return model.rhs(t, y, source(t), p)
+
+        def one(carry: tuple, _: Any) -> tuple[tuple, Any]:
+            y, k = carry
+            y_new = stepper(f, t0 + k * dt, y, dt)
+            return (y_new, k + 1), y_new
+
+        return jax.lax.scan(one, (x, k0), None, length=n)[1]
+
+    return jax.jit(run)
+
+
+def _refine_failures(
+    model: Model,
+    traj: Trajectory,
+    params: Any,
+    source: InputSource,
+    *,
+    method: str,
+    dt: float,
+    t0: float,
+    save_every: int,
+    stiff_states: tuple[str, ...] | None,
+    axes: tuple[int | None, int | None, int | None] | None,
+) -> Trajectory:
+    """Replace block-level failure records by the exact step and first offending states."""
+    fail = np.array(traj.fail_step, copy=True)
+    mask = np.array(traj.fail_mask, copy=True)
+    if not np.any(fail >= 0) or save_every == 1:
+        return traj
+    steps = _block_steps(model, method, dt, t0, save_every, stiff_states)
+    flat_fail = fail.reshape(-1)
+    flat_mask = mask.reshape(flat_fail.size, -1)
+    x_all = np.asarray(traj.x).reshape(flat_fail.size, *np.shape(traj.x)[-2:])
+    for i in np.flatnonzero(flat_fail >= 0):
+        k0 = int(flat_fail[i]) - save_every  # start of the failing block
+
+        def pick(tree: Any, axis: int | None, i: int = int(i)) -> Any:
+            return tree if axis is None else jax.tree_util.tree_map(lambda a: a[i], tree)
+
+        p_i = pick(params, axes[0] if axes else None)
+        s_i = pick(source, axes[2] if axes else None)
+        xs = np.asarray(steps(p_i, x_all[i, k0 // save_every], k0, s_i))
+        bad_rows = np.flatnonzero(~np.all(np.isfinite(xs), axis=1))
+        if bad_rows.size:  # always true for a reproducible failure
+            j = int(bad_rows[0])
+            flat_fail[i] = k0 + j + 1
+            flat_mask[i] = ~np.isfinite(xs[j])
+    return traj._replace(
+        fail_step=flat_fail.reshape(fail.shape), fail_mask=flat_mask.reshape(mask.shape)
+    )
 
 
 @functools.lru_cache(maxsize=256)
@@ -250,7 +331,21 @@ def simulate(
         )
     stiff = tuple(stiff_states) if stiff_states is not None else None
     run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), None, stiff)
-    return _finish(_wrap(model, run(params, x0v, source), dt, method, save_every), strict)
+    traj = run(params, x0v, source)
+    if not _is_traced(traj.x):
+        traj = _refine_failures(
+            model,
+            traj,
+            params,
+            source,
+            method=method,
+            dt=float(dt),
+            t0=float(t0),
+            save_every=save_every,
+            stiff_states=stiff,
+            axes=None,
+        )
+    return _finish(_wrap(model, traj, dt, method, save_every), strict)
 
 
 def _state_vector(model: Model, x0: Any) -> Any:
@@ -323,7 +418,21 @@ def simulate_batch(
     axes = (0 if batch_params else None, 0 if batch_x0 else None, 0 if batch_inputs else None)
     stiff = tuple(stiff_states) if stiff_states is not None else None
     run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), axes, stiff)
-    return _finish(_wrap(model, run(params, x0v, source), dt, method, save_every), strict)
+    traj = run(params, x0v, source)
+    if not _is_traced(traj.x):
+        traj = _refine_failures(
+            model,
+            traj,
+            params,
+            source,
+            method=method,
+            dt=float(dt),
+            t0=float(t0),
+            save_every=save_every,
+            stiff_states=stiff,
+            axes=axes,
+        )
+    return _finish(_wrap(model, traj, dt, method, save_every), strict)
 
 
 def _reference(
