@@ -1,0 +1,299 @@
+"""TMeasy tire parameters and their load dependency.
+
+The characteristic curves of TMeasy (notes, sections 2.4-2.8, Figs. 2.7, 2.9, 2.12-2.14) are
+given by a handful of values measured at the nominal wheel load ``F_z^N`` and at twice that load.
+:class:`TMeasyParams` holds them, validated; :func:`characteristics_at` turns them into the
+curve parameters at the actual wheel load and road friction.
+
+Load interpolation rule (``q = F_z / F_z^N``)
+---------------------------------------------
+* **Forces and stiffnesses** ``X`` (``dF0``, ``FM``, ``FS``) pass through ``0``, ``X1`` at
+  ``q = 1`` and ``X2`` at ``q = 2`` on the parabola
+  ``X(q) = q [2 X1 - X2/2 - (X1 - X2/2) q]``.  Above ``q_e = min(2, q*)``, where ``q*`` is the
+  vertex of the parabola (only below 2 when ``X2 < 4/3 X1``, a strongly digressive tire), the curve
+  is continued by its tangent, so that ``X`` is C¹, never decreases with load and never turns
+  negative at large loads.  (A parabola through the two data points alone would, e.g. for the
+  cornering stiffness of the car preset, reach zero at about 4 ``F_z^N``.)  When ``X2 < 4/3 X1``
+  the value at ``2 F_z^N`` is therefore the maximum of the parabola, slightly above ``X2``.
+  ``X2 < 4 X1`` is required (positive slope at ``q = 0``).
+* **Slips and trail parameters** (``sM``, ``sS``, ``(n/L)0``, ``s_y0``, ``s_yE``) vary linearly,
+  ``X(q) = X1 + (X2 - X1)(q - 1)``, for ``0 <= q <= 2`` and are held at ``X2`` above ``2 F_z^N``
+  (so that they cannot change sign or order at extreme loads).  The values extrapolated to
+  ``q = 0`` are checked by the validation (positive, ``sM < sS``, ``s_y0 < s_yE``).
+* **Road friction** ``mu`` (relative to the friction of the tire measurement) scales ``FM``,
+  ``FS``, ``sM`` and ``sS`` by ``mu`` and leaves ``dF0`` unchanged, so the shape of the curve and
+  its initial slope are kept (TMeasy's usual rule).
+
+Every force value is returned as ``q * X~(q)`` (``X~`` finite and positive at ``q = 0``), so that
+ratios such as ``FM/dF0`` stay finite at lift-off.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+import jax.numpy as jnp
+import numpy as np
+
+from vehdyn.core.params import param, parameters
+
+__all__ = [
+    "SHAPE_LIMIT",
+    "Characteristics",
+    "TMeasyParams",
+    "characteristics_at",
+    "load_interp_force",
+    "load_interp_slip",
+    "radial_coefficients",
+]
+
+#: Upper limit of the shape factor ``dF0 sM / FM`` of the first branch of the 1-D characteristic;
+#: the branch has a pole at 4 (see :mod:`vehdyn.tire.characteristic`).
+SHAPE_LIMIT = 3.9
+
+_DIRS = ("x", "y")
+_CURVE = ("dF0", "sM", "FM", "sS", "FS")
+_FORCE_LIKE = ("dF0", "FM", "FS")
+
+
+@parameters
+class TMeasyParams:
+    """Parameters of the TMeasy tire (notes, chapter 2).
+
+    Values at the nominal load carry the suffix ``_N``, those at twice the nominal load ``_2N``.
+    Slips are dimensionless (``s_x`` Eq. (2.51), ``s_y`` Eq. (2.53)); ``s_y = tan(alpha)`` for a
+    freely rolling tire at slip angle ``alpha``.  All values refer to the road friction of the
+    measurement (``mu = 1`` relative friction).
+    """
+
+    # geometry and vertical characteristic (sections 2.2, 2.3)
+    r0: float = param("m", "unloaded tire radius r_0", gt=0)
+    b: float = param("m", "tire (contact) width b = B, three-point plane and bore torque", gt=0)
+    Fz_N: float = param("N", "nominal wheel load F_z^N", gt=0)
+    cz_N: float = param("N/m", "radial stiffness at F_z^N, Eq. (2.37)", gt=0)
+    cz_2N: float = param("N/m", "radial stiffness at 2 F_z^N, Eq. (2.38)", gt=0)
+    d_R: float = param("N s/m", "radial damping d_R, Eq. (2.39)", ge=0)
+    # longitudinal characteristic (section 2.4, Fig. 2.7)
+    dF0x_N: float = param("N", "initial slope dF_x^0 (driving stiffness) at F_z^N", gt=0)
+    sMx_N: float = param("-", "slip s_x^M of the maximum at F_z^N", gt=0)
+    FMx_N: float = param("N", "maximum F_x^M at F_z^N", gt=0)
+    sSx_N: float = param("-", "slip s_x^S (= s_x^G) where full sliding starts at F_z^N", gt=0)
+    FSx_N: float = param("N", "sliding force F_x^S (= F_x^G) at F_z^N", gt=0)
+    dF0x_2N: float = param("N", "initial slope dF_x^0 at 2 F_z^N", gt=0)
+    sMx_2N: float = param("-", "slip s_x^M at 2 F_z^N", gt=0)
+    FMx_2N: float = param("N", "maximum F_x^M at 2 F_z^N", gt=0)
+    sSx_2N: float = param("-", "slip s_x^S at 2 F_z^N", gt=0)
+    FSx_2N: float = param("N", "sliding force F_x^S at 2 F_z^N", gt=0)
+    # lateral characteristic (section 2.5, Fig. 2.9)
+    dF0y_N: float = param("N", "initial slope dF_y^0 (cornering stiffness) at F_z^N", gt=0)
+    sMy_N: float = param("-", "slip s_y^M of the maximum at F_z^N", gt=0)
+    FMy_N: float = param("N", "maximum F_y^M at F_z^N", gt=0)
+    sSy_N: float = param("-", "slip s_y^S (= s_y^G) where full sliding starts at F_z^N", gt=0)
+    FSy_N: float = param("N", "sliding force F_y^S (= F_y^G) at F_z^N", gt=0)
+    dF0y_2N: float = param("N", "initial slope dF_y^0 at 2 F_z^N", gt=0)
+    sMy_2N: float = param("-", "slip s_y^M at 2 F_z^N", gt=0)
+    FMy_2N: float = param("N", "maximum F_y^M at 2 F_z^N", gt=0)
+    sSy_2N: float = param("-", "slip s_y^S at 2 F_z^N", gt=0)
+    FSy_2N: float = param("N", "sliding force F_y^S at 2 F_z^N", gt=0)
+    # pneumatic trail (section 2.5, Fig. 2.9, Eq. (2.55))
+    nL0_N: float = param("-", "initial normalised trail (n/L)_0 at F_z^N", gt=0, lt=0.5)
+    sy0_N: float = param("-", "lateral slip s_y^0 where the trail changes sign, at F_z^N", gt=0)
+    syE_N: float = param("-", "lateral slip s_y^E where the trail vanishes, at F_z^N", gt=0)
+    nL0_2N: float = param("-", "initial normalised trail (n/L)_0 at 2 F_z^N", gt=0, lt=0.5)
+    sy0_2N: float = param("-", "lateral slip s_y^0 at 2 F_z^N", gt=0)
+    syE_2N: float = param("-", "lateral slip s_y^E at 2 F_z^N", gt=0)
+    # tire dynamics (first-order dynamic forces from the tire deflection, section 5.5)
+    c_x: float = param("N/m", "longitudinal tire stiffness c_x", gt=0)
+    d_x: float = param("N s/m", "longitudinal tire damping d_x", gt=0)
+    c_y: float = param("N/m", "lateral tire stiffness c_y", gt=0)
+    d_y: float = param("N s/m", "lateral tire damping d_y", gt=0)
+    # rolling resistance and low-speed regularisation
+    f_r: float = param("-", "rolling resistance coefficient f_r (M_y = -f_r r_S F_z)", ge=0, lt=1)
+    v_N: float = param("m/s", "regularising speed v_N of the slips, Eqs. (2.51), (2.53)", gt=0)
+
+    def _validate(self) -> None:
+        c1, c2 = float(self.cz_N), float(self.cz_2N)
+        if c2 < c1:
+            self._fail("cz_2N", f">= cz_N = {c1:.6g} (radial stiffness must not decrease)")
+        if c2 >= np.sqrt(2.0) * c1:
+            self._fail(
+                "cz_2N",
+                f"< sqrt(2) cz_N = {np.sqrt(2.0) * c1:.6g} (else a1^2 = 2 cz_N^2 - cz_2N^2 <= 0)",
+            )
+        for d in _DIRS:
+            for name in _FORCE_LIKE:
+                x1 = float(getattr(self, f"{name}{d}_N"))
+                x2 = float(getattr(self, f"{name}{d}_2N"))
+                if x2 >= 4.0 * x1:
+                    self._fail(
+                        f"{name}{d}_2N",
+                        f"< 4 {name}{d}_N = {4.0 * x1:.6g} (load interpolation must rise at F_z = 0)",
+                    )
+            for load in ("N", "2N"):
+                dF0 = float(getattr(self, f"dF0{d}_{load}"))
+                sM = float(getattr(self, f"sM{d}_{load}"))
+                FM = float(getattr(self, f"FM{d}_{load}"))
+                sS = float(getattr(self, f"sS{d}_{load}"))
+                FS = float(getattr(self, f"FS{d}_{load}"))
+                if sS <= sM:
+                    self._fail(f"sS{d}_{load}", f"> sM{d}_{load} = {sM:.6g}")
+                if FS > FM:
+                    self._fail(f"FS{d}_{load}", f"<= FM{d}_{load} = {FM:.6g}")
+                shape = dF0 * sM / FM
+                if shape >= SHAPE_LIMIT:
+                    self._fail(
+                        f"dF0{d}_{load}",
+                        f"< {SHAPE_LIMIT:g} FM{d}_{load}/sM{d}_{load} = "
+                        f"{SHAPE_LIMIT * FM / sM:.6g} (the curve must reach its maximum at sM)",
+                    )
+            # slips extrapolated linearly to zero load
+            for name in ("sM", "sS"):
+                x0 = 2.0 * float(getattr(self, f"{name}{d}_N")) - float(
+                    getattr(self, f"{name}{d}_2N")
+                )
+                if x0 <= 0.0:
+                    self._fail(
+                        f"{name}{d}_2N",
+                        f"< 2 {name}{d}_N (the slip extrapolated to F_z = 0 must stay positive)",
+                    )
+            sM0 = 2.0 * float(getattr(self, f"sM{d}_N")) - float(getattr(self, f"sM{d}_2N"))
+            sS0 = 2.0 * float(getattr(self, f"sS{d}_N")) - float(getattr(self, f"sS{d}_2N"))
+            if sS0 <= sM0:
+                self._fail(
+                    f"sS{d}_2N", f"such that sS{d} > sM{d} also at F_z = 0 (extrapolated {sS0:.4g})"
+                )
+        for load in ("N", "2N"):
+            s0 = float(getattr(self, f"sy0_{load}"))
+            sE = float(getattr(self, f"syE_{load}"))
+            if sE <= s0:
+                self._fail(f"syE_{load}", f"> sy0_{load} = {s0:.6g}")
+        for name in ("nL0", "sy0", "syE"):
+            x0 = 2.0 * float(getattr(self, f"{name}_N")) - float(getattr(self, f"{name}_2N"))
+            if x0 <= 0.0:
+                self._fail(
+                    f"{name}_2N",
+                    f"< 2 {name}_N (the value extrapolated to F_z = 0 must stay positive)",
+                )
+        if 2.0 * float(self.syE_N) - float(self.syE_2N) <= 2.0 * float(self.sy0_N) - float(
+            self.sy0_2N
+        ):
+            self._fail("syE_2N", "such that syE > sy0 also at F_z = 0")
+        if 2.0 * float(self.nL0_N) - float(self.nL0_2N) >= 0.5:
+            self._fail("nL0_2N", "such that (n/L)_0 < 0.5 also at F_z = 0")
+        if float(self.v_N) > 1.0:
+            self._fail("v_N", "<= 1 m/s (a regularising speed, small against driving speeds)")
+
+
+class Characteristics(NamedTuple):
+    """Curve parameters at one wheel load and friction (see :func:`characteristics_at`).
+
+    Force-like entries are in N; ``q`` is the load ratio ``F_z / F_z^N``.  ``*_t`` entries are the
+    forces divided by ``q`` (finite at ``q = 0``).
+    """
+
+    q: Any
+    dF0x_t: Any
+    sMx: Any
+    FMx_t: Any
+    sSx: Any
+    FSx_t: Any
+    dF0y_t: Any
+    sMy: Any
+    FMy_t: Any
+    sSy: Any
+    FSy_t: Any
+    nL0: Any
+    sy0: Any
+    syE: Any
+
+    @property
+    def dF0x(self) -> Any:
+        return self.q * self.dF0x_t
+
+    @property
+    def FMx(self) -> Any:
+        return self.q * self.FMx_t
+
+    @property
+    def FSx(self) -> Any:
+        return self.q * self.FSx_t
+
+    @property
+    def dF0y(self) -> Any:
+        return self.q * self.dF0y_t
+
+    @property
+    def FMy(self) -> Any:
+        return self.q * self.FMy_t
+
+    @property
+    def FSy(self) -> Any:
+        return self.q * self.FSy_t
+
+
+def load_interp_force(q: Any, x1: Any, x2: Any) -> Any:
+    """Force-like value divided by ``q``: ``X(q)/q`` for the C¹ rule of the module docstring.
+
+    Parameters
+    ----------
+    q
+        Load ratio ``F_z / F_z^N`` [-], ``q >= 0``.
+    x1, x2
+        Values at ``F_z^N`` and ``2 F_z^N``.
+
+    Returns
+    -------
+    ``X(q) / q`` (equal to ``2 x1 - x2/2`` at ``q = 0``); multiply by ``q`` for ``X(q)``.
+    """
+    alpha = 2.0 * x1 - 0.5 * x2  # X = q (alpha - beta q)
+    beta = x1 - 0.5 * x2
+    # vertex q* = alpha / (2 beta) when beta > 0 (concave parabola)
+    q_star = jnp.where(beta > 0.0, alpha / (2.0 * jnp.where(beta > 0.0, beta, 1.0)), 2.0)
+    q_e = jnp.minimum(2.0, q_star)
+    x_e = q_e * (alpha - beta * q_e)
+    slope_e = alpha - 2.0 * beta * q_e
+    q_safe = jnp.where(q > q_e, q, 1.0)
+    above = (x_e + slope_e * (q_safe - q_e)) / q_safe
+    return jnp.where(q > q_e, above, alpha - beta * q)
+
+
+def load_interp_slip(q: Any, x1: Any, x2: Any) -> Any:
+    """Slip-like value: linear through ``x1`` at ``q = 1`` and ``x2`` at ``q = 2``, held above 2."""
+    qc = jnp.clip(q, 0.0, 2.0)
+    return x1 + (x2 - x1) * (qc - 1.0)
+
+
+def characteristics_at(F_z: Any, p: TMeasyParams, mu: Any = 1.0) -> Characteristics:
+    """Curve parameters at wheel load ``F_z`` [N] and relative road friction ``mu`` [-].
+
+    Implements the load interpolation and friction scaling of the module docstring.  ``F_z`` is
+    clipped at 0 from below (a lifted wheel has ``q = 0``).
+    """
+    q = jnp.maximum(jnp.asarray(F_z, dtype=float), 0.0) / p.Fz_N
+    out: dict[str, Any] = {"q": q}
+    for d in _DIRS:
+        for name in _CURVE:
+            x1 = getattr(p, f"{name}{d}_N")
+            x2 = getattr(p, f"{name}{d}_2N")
+            if name in _FORCE_LIKE:
+                v = load_interp_force(q, x1, x2)
+                if name != "dF0":
+                    v = v * mu
+                out[f"{name}{d}_t"] = v
+            else:
+                out[f"{name}{d}"] = load_interp_slip(q, x1, x2) * mu
+    for name in ("nL0", "sy0", "syE"):
+        out[name] = load_interp_slip(q, getattr(p, f"{name}_N"), getattr(p, f"{name}_2N"))
+    return Characteristics(**out)
+
+
+def radial_coefficients(p: TMeasyParams) -> tuple[Any, Any]:
+    """Coefficients ``(a1, a2)`` of ``F_z^S = a1 dz + a2 dz^2``, Eq. (2.36), from (2.37), (2.38).
+
+    With ``c(dz) = a1 + 2 a2 dz`` one has ``c^2 = a1^2 + 4 a2 F_z^S``; at ``F_z^N`` and
+    ``2 F_z^N`` this gives ``a2 = (c_2N^2 - c_N^2) / (4 F_z^N)`` and
+    ``a1 = sqrt(2 c_N^2 - c_2N^2)`` (validated: ``c_N <= c_2N < sqrt(2) c_N``).
+    """
+    a2 = (p.cz_2N**2 - p.cz_N**2) / (4.0 * p.Fz_N)
+    a1 = jnp.sqrt(2.0 * p.cz_N**2 - p.cz_2N**2)
+    return a1, a2
