@@ -20,12 +20,27 @@ Stable API (names will not change; new functions are only added)::
     tire.rolling_resistance_torque(F_z, r_S, omega, r_D, p), tire.tilting_torque(F_z, F_y, p)
     tire.engineer_guess(205, 55, 16, 91, 2.5)               # Rill 2015 patterns (a guess)
 
+    # contact geometry, tire dynamics, everything at once (added after the core)
+    c = tire.contact_geometry(road, r_M, e_yR, e_xB, e_zB, p)   # Eqs. (2.11)-(2.23)
+    v = tire.contact_velocity(c, v_M, omega_star)               # Eqs. (2.24)-(2.33)
+    d = tire.dynamic_forces(x_e, y_e, s_x, s_y, omega, r_D, F_z, p, mu, s_y_gamma)
+    w = tire.wheel_forces(road, r_M, v_M, e_yR, e_xB, e_zB, omega_star, omega, p,
+                          deflection=(x_e, y_e))               # .force, .torque (ground frame)
+
 Units are SI; slips are dimensionless; angles in radians.  Every function broadcasts over its
 array arguments, can be jitted, vmapped and differentiated, and returns finite values and
 gradients at zero slip, zero speed and zero load.  See ``docs/tire.md``.
 """
 
 from vehdyn.tire.characteristic import characteristic, global_slope
+from vehdyn.tire.contact import (
+    Contact,
+    ContactVelocity,
+    contact_geometry,
+    contact_velocity,
+    nominal_contact_length,
+)
+from vehdyn.tire.dynamics import DynamicForces, dynamic_forces
 from vehdyn.tire.forces import (
     CombinedForces,
     bore_torque,
@@ -54,24 +69,33 @@ from vehdyn.tire.params import (
     load_interp_slip,
     radial_coefficients,
 )
+from vehdyn.tire.wheel import WheelForces, wheel_forces
 
 __all__ = [
     "SHAPE_LIMIT",
     "Characteristics",
     "CombinedForces",
+    "Contact",
+    "ContactVelocity",
+    "DynamicForces",
     "TMeasyParams",
+    "WheelForces",
     "bore_torque",
     "camber_slip",
     "characteristic",
     "characteristics_at",
     "combined_forces",
     "combined_from_characteristics",
+    "contact_geometry",
     "contact_length",
+    "contact_velocity",
+    "dynamic_forces",
     "engineer_guess",
     "global_slope",
     "load_index_capacity",
     "load_interp_force",
     "load_interp_slip",
+    "nominal_contact_length",
     "normalised_trail",
     "radial_coefficients",
     "rolling_radius",
@@ -82,5 +106,6 @@ __all__ = [
     "static_deflection",
     "tilting_torque",
     "transport_velocity",
+    "wheel_forces",
     "wheel_load",
 ]

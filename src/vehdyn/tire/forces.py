@@ -79,6 +79,9 @@ __all__ = [
 ]
 
 
+_TINY = 1e-100
+
+
 # --------------------------------------------------------------------------------------------
 # wheel load and radii (sections 2.2.1, 2.3)
 # --------------------------------------------------------------------------------------------
@@ -226,7 +229,9 @@ def combined_from_characteristics(
     hy = s_y / syn
     hg = s_y_gamma / syn
     ss = hx * hx + hy * hy
-    pos = ss > 0.0
+    # below |s| ~ 1e-50 the slip is zero for all purposes; the threshold keeps the derivatives
+    # of hx^2/ss (which contain ss^2) clear of floating-point underflow
+    pos = ss > _TINY
     ss_safe = jnp.where(pos, ss, 1.0)
     s = jnp.where(pos, jnp.sqrt(ss_safe), 0.0)
     c2 = jnp.where(pos, hx * hx / ss_safe, 0.5)
@@ -248,7 +253,7 @@ def combined_from_characteristics(
     ff = fx * fx + fy * fy
     ht = hy + hg
     tt = hx * hx + ht * ht
-    post = tt > 0.0
+    post = tt > _TINY
     c2t = jnp.where(post, hx * hx / jnp.where(post, tt, 1.0), 0.5)
     # the curve maximum is FM (FS <= FM is validated at the data loads; at other loads the
     # interpolated FS may exceed FM slightly, then FS is the maximum)
@@ -256,10 +261,12 @@ def combined_from_characteristics(
     over = ff > f_lim * f_lim
     k = jnp.where(over, f_lim / jnp.sqrt(jnp.where(over, ff, 1.0)), 1.0)
     q = c.q
+    fpos = ff > _TINY
+    f_abs = jnp.where(fpos, jnp.sqrt(jnp.where(fpos, ff, 1.0)), 0.0)
     return CombinedForces(
         F_x=q * k * fx,
         F_y=q * k * fy,
-        F=q * k * jnp.sqrt(ff),
+        F=q * k * f_abs,
         s=s,
         G_x=q * k * gx / sxn,
         G_y=q * k * gy / syn,
