@@ -199,13 +199,16 @@ def test_camber_slip_and_force(car: TMeasyParams) -> None:
     # small camber, no slip: F_y = dF0y s_y^gamma (2.67), up to the curvature of the curve
     Fy = float(_forces(0.0, 0.0, car.Fz_N, car, 1.0, sg)[1])
     np.testing.assert_allclose(Fy, float(car.dF0y_N) * sg, rtol=0.02)
-    # with the global inclination the camber part fades where the tire slides (Fig. 2.10)
-    sy = jnp.array([0.0, 0.05, 0.2, 0.6])
+    # with the global inclination the camber part fades where the tire slides (Fig. 2.10),
+    # keeps its sign, and vanishes at the maximum of the curve (no headroom left)
+    sy = jnp.array([0.0, 0.05, 0.1, 0.6, float(car.sMy_N)])
     d = np.asarray(
         _forces(0.0, sy, car.Fz_N, car, 1.0, sg)[1] - _forces(0.0, sy, car.Fz_N, car, 1.0, 0.0)[1]
     )
-    assert np.all(d < 0.0)
-    assert np.all(np.diff(np.abs(d)) < 0.0)
+    assert np.all(d[:4] < 0.0)
+    assert np.all(np.diff(np.abs(d[:3])) < 0.0)
+    assert abs(d[3]) < 0.5 * abs(d[0])
+    np.testing.assert_allclose(d[4], 0.0, atol=1e-9)
     # characteristics of the load at hand are finite for any load, also extreme ones
     c = characteristics_at(jnp.array([0.0, 1e-9, 1e5, 1e7]), car)
     assert all(np.all(np.isfinite(np.asarray(v))) for v in c)

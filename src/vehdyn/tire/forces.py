@@ -40,9 +40,10 @@ Camber (section 2.6) enters through the equivalent lateral slip ``s_y^γ = s_γ/
 (2.66)).  The camber part of the side force is ``F_y^γ = (F(s)/s) ŝ_y^γ`` with ``ŝ_y^γ =
 s_y^γ / ŝ_y^N``: the linear law (2.67) with the *global* inclination ``F/s`` of the slip state
 in place of ``dF_y^0``, as the notes recommend for Fig. 2.10; it fades where the tire slides.
-Should the sum exceed the maximum ``max(FM, FS)`` of the combined curve in the direction of
-``(ŝ_x, ŝ_y + ŝ_y^γ)`` (only at camber angles far beyond car practice) the force vector is scaled
-back onto it, so the total force never leaves the friction envelope.
+So that the sum cannot leave the friction envelope, the camber part is limited smoothly to the
+headroom ``h = FM(φ) - F(s)`` left by the slip force: ``F_y^γ -> h tanh(F_y^γ / h)`` (at
+``s = 0`` and 2° camber this changes the linear law by about 0.2 %; near the maximum of the
+curve the camber force vanishes).
 """
 
 from __future__ import annotations
@@ -197,7 +198,8 @@ class CombinedForces(NamedTuple):
     s
         Generalised (normalised) slip ``s`` [-].
     G_x, G_y
-        Global slopes ``dF_x = F_x/s_x`` and ``dF_y = F_y/(s_y + s_y^γ)`` [N per unit slip]
+        Global slopes ``dF_x = F_x/s_x`` and ``dF_y = F_y/s_y`` of the slip force (camber part
+        excluded) [N per unit slip]
         (finite everywhere; equal to ``dF0_x``, ``dF0_y`` at zero slip); used by the bore torque
         and the dynamic tire.
     s_y_eq
@@ -227,7 +229,6 @@ def combined_from_characteristics(
     syn = c.sMy / (c.sMx + c.sMy) + ry / (rx + ry)
     hx = s_x / sxn
     hy = s_y / syn
-    hg = s_y_gamma / syn
     ss = hx * hx + hy * hy
     # below |s| ~ 1e-50 the slip is zero for all purposes; the threshold keeps the derivatives
     # of hx^2/ss (which contain ss^2) clear of floating-point underflow
@@ -247,29 +248,40 @@ def combined_from_characteristics(
     g = global_slope(s, dF0, sM, FM, sS, FS)  # per unit load ratio q
     gx = jnp.where(pos, g, c.dF0x_t * sxn)
     gy = jnp.where(pos, g, c.dF0y_t * syn)
-    # camber: global inclination times the camber slip; keep the total inside the envelope
-    fx = gx * hx
-    fy = gy * (hy + hg)
-    ff = fx * fx + fy * fy
-    ht = hy + hg
-    tt = hx * hx + ht * ht
-    post = tt > _TINY
-    c2t = jnp.where(post, hx * hx / jnp.where(post, tt, 1.0), 0.5)
-    # the curve maximum is FM (FS <= FM is validated at the data loads; at other loads the
-    # interpolated FS may exceed FM slightly, then FS is the maximum)
-    f_lim = mix(jnp.maximum(c.FMx_t, c.FSx_t), jnp.maximum(c.FMy_t, c.FSy_t), c2t)
-    over = ff > f_lim * f_lim
-    k = jnp.where(over, f_lim / jnp.sqrt(jnp.where(over, ff, 1.0)), 1.0)
     q = c.q
+    if isinstance(s_y_gamma, int | float) and s_y_gamma == 0.0:
+        # no camber (a Python zero, known at trace time): |F| = F(s), on the curve itself
+        return CombinedForces(
+            F_x=q * gx * hx,
+            F_y=q * gy * hy,
+            F=q * g * s,
+            s=s,
+            G_x=q * gx / sxn,
+            G_y=q * gy / syn,
+            s_y_eq=s * syn,
+            char=c,
+        )
+    # camber, Eq. (2.67) with the global inclination: F_y^g = q G hg, limited smoothly to the
+    # headroom h = max(FM, FS)(phi) - F(s) of the combined curve, |F_y^g,eff| = h tanh(|F_y^g|/h)
+    hg = s_y_gamma / syn
+    f_cam = gy * hg
+    f_env = mix(jnp.maximum(c.FMx_t, c.FSx_t), jnp.maximum(c.FMy_t, c.FSy_t), c2)
+    head = jnp.maximum(f_env - g * s, 0.0)
+    hpos = head > _TINY
+    h_safe = jnp.where(hpos, head, 1.0)
+    f_cam = jnp.where(hpos, h_safe * jnp.tanh(f_cam / h_safe), 0.0)
+    fx = gx * hx
+    fy = gy * hy + f_cam
+    ff = fx * fx + fy * fy
     fpos = ff > _TINY
     f_abs = jnp.where(fpos, jnp.sqrt(jnp.where(fpos, ff, 1.0)), 0.0)
     return CombinedForces(
-        F_x=q * k * fx,
-        F_y=q * k * fy,
-        F=q * k * f_abs,
+        F_x=q * fx,
+        F_y=q * fy,
+        F=q * f_abs,
         s=s,
-        G_x=q * k * gx / sxn,
-        G_y=q * k * gy / syn,
+        G_x=q * gx / sxn,
+        G_y=q * gy / syn,
         s_y_eq=s * syn,
         char=c,
     )
