@@ -25,7 +25,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.core.model import Model
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.result import SimResult
 from vehdyn.core.signals import SignalLayout
 from vehdyn.tire.dynamics import dynamic_forces
@@ -44,7 +44,7 @@ __all__ = ["MODEL", "TireRigParams", "steady_state_curve", "sweep"]
 
 
 @parameters
-class TireRigParams:
+class TireRigParams(ParamsBase):
     """Flat-track tire test rig."""
 
     tire: TMeasyParams = param("", "tire parameters")

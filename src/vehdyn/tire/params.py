@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 
 __all__ = [
     "SHAPE_LIMIT",
@@ -57,7 +57,7 @@ _FORCE_LIKE = ("dF0", "FM", "FS")
 
 
 @parameters
-class TMeasyParams:
+class TMeasyParams(ParamsBase):
     """Parameters of the TMeasy tire (notes, chapter 2).
 
     Values at the nominal load carry the suffix ``_N``, those at twice the nominal load ``_2N``.
