@@ -226,9 +226,11 @@ def combined_from_characteristics(
     rx = c.FMx_t / c.dF0x_t
     ry = c.FMy_t / c.dF0y_t
     sxn = c.sMx / (c.sMx + c.sMy) + rx / (rx + ry)
-    syn = c.sMy / (c.sMx + c.sMy) + ry / (rx + ry)
-    hx = s_x / sxn
-    hy = s_y / syn
+    syn = 2.0 - sxn  # = sMy/(sMx + sMy) + ry/(rx + ry)
+    ixn = 1.0 / sxn
+    iyn = 1.0 / syn
+    hx = s_x * ixn
+    hy = s_y * iyn
     ss = hx * hx + hy * hy
     # below |s| ~ 1e-50 the slip is zero for all purposes; the threshold keeps the derivatives
     # of hx^2/ss (which contain ss^2) clear of floating-point underflow
@@ -241,9 +243,9 @@ def combined_from_characteristics(
         return jnp.sqrt(xv * xv * w + yv * yv * (1.0 - w))
 
     dF0 = mix(c.dF0x_t * sxn, c.dF0y_t * syn, c2)
-    sM = mix(c.sMx / sxn, c.sMy / syn, c2)
+    sM = mix(c.sMx * ixn, c.sMy * iyn, c2)
     FM = mix(c.FMx_t, c.FMy_t, c2)
-    sS = mix(c.sSx / sxn, c.sSy / syn, c2)
+    sS = mix(c.sSx * ixn, c.sSy * iyn, c2)
     FS = mix(c.FSx_t, c.FSy_t, c2)
     g = global_slope(s, dF0, sM, FM, sS, FS)  # per unit load ratio q
     gx = jnp.where(pos, g, c.dF0x_t * sxn)
@@ -256,14 +258,14 @@ def combined_from_characteristics(
             F_y=q * gy * hy,
             F=q * g * s,
             s=s,
-            G_x=q * gx / sxn,
-            G_y=q * gy / syn,
+            G_x=q * gx * ixn,
+            G_y=q * gy * iyn,
             s_y_eq=s * syn,
             char=c,
         )
     # camber, Eq. (2.67) with the global inclination: F_y^g = q G hg, limited smoothly to the
     # headroom h = max(FM, FS)(phi) - F(s) of the combined curve, |F_y^g,eff| = h tanh(|F_y^g|/h)
-    hg = s_y_gamma / syn
+    hg = s_y_gamma * iyn
     f_cam = gy * hg
     f_env = mix(jnp.maximum(c.FMx_t, c.FSx_t), jnp.maximum(c.FMy_t, c.FSy_t), c2)
     head = jnp.maximum(f_env - g * s, 0.0)
@@ -280,8 +282,8 @@ def combined_from_characteristics(
         F_y=q * fy,
         F=q * f_abs,
         s=s,
-        G_x=q * gx / sxn,
-        G_y=q * gy / syn,
+        G_x=q * gx * ixn,
+        G_y=q * gy * iyn,
         s_y_eq=s * syn,
         char=c,
     )

@@ -231,7 +231,7 @@ class Characteristics(NamedTuple):
         return self.q * self.FSy_t
 
 
-def load_interp_force(q: Any, x1: Any, x2: Any) -> Any:
+def load_interp_force(q: Any, x1: Any, x2: Any, inv_q: Any = None) -> Any:
     """Force-like value divided by ``q``: ``X(q)/q`` for the C¹ rule of the module docstring.
 
     Parameters
@@ -240,6 +240,9 @@ def load_interp_force(q: Any, x1: Any, x2: Any) -> Any:
         Load ratio ``F_z / F_z^N`` [-], ``q >= 0``.
     x1, x2
         Values at ``F_z^N`` and ``2 F_z^N``.
+    inv_q
+        Optional precomputed ``1 / max(q, 1)`` (shared by several values; the tangent branch is
+        only used for ``q > q_e >= 1``).
 
     Returns
     -------
@@ -247,13 +250,14 @@ def load_interp_force(q: Any, x1: Any, x2: Any) -> Any:
     """
     alpha = 2.0 * x1 - 0.5 * x2  # X = q (alpha - beta q)
     beta = x1 - 0.5 * x2
-    # vertex q* = alpha / (2 beta) when beta > 0 (concave parabola)
+    # vertex q* = alpha / (2 beta) >= 1 when beta > 0 (concave parabola; q* >= 1 iff x2 >= 0)
     q_star = jnp.where(beta > 0.0, alpha / (2.0 * jnp.where(beta > 0.0, beta, 1.0)), 2.0)
     q_e = jnp.minimum(2.0, q_star)
     x_e = q_e * (alpha - beta * q_e)
     slope_e = alpha - 2.0 * beta * q_e
-    q_safe = jnp.where(q > q_e, q, 1.0)
-    above = (x_e + slope_e * (q_safe - q_e)) / q_safe
+    if inv_q is None:
+        inv_q = 1.0 / jnp.where(q > 1.0, q, 1.0)
+    above = (x_e + slope_e * (q - q_e)) * inv_q
     return jnp.where(q > q_e, above, alpha - beta * q)
 
 
@@ -270,13 +274,14 @@ def characteristics_at(F_z: Any, p: TMeasyParams, mu: Any = 1.0) -> Characterist
     clipped at 0 from below (a lifted wheel has ``q = 0``).
     """
     q = jnp.maximum(jnp.asarray(F_z, dtype=float), 0.0) / p.Fz_N
+    inv_q = 1.0 / jnp.where(q > 1.0, q, 1.0)
     out: dict[str, Any] = {"q": q}
     for d in _DIRS:
         for name in _CURVE:
             x1 = getattr(p, f"{name}{d}_N")
             x2 = getattr(p, f"{name}{d}_2N")
             if name in _FORCE_LIKE:
-                v = load_interp_force(q, x1, x2)
+                v = load_interp_force(q, x1, x2, inv_q)
                 if name != "dF0":
                     v = v * mu
                 out[f"{name}{d}_t"] = v
