@@ -161,3 +161,27 @@ def test_wheel_forces_on_flat_road(car: TMeasyParams) -> None:
     assert float(jnp.max(jnp.abs(w.force))) == 0.0
     assert float(jnp.max(jnp.abs(wd.force))) == 0.0
     assert float(jnp.max(jnp.abs(wd.d_deflection))) == 0.0
+
+
+@jax.jit
+def _standstill_grads(car):
+    def chain(a):
+        v_x, v_y, om, x_e, y_e, Fz = a
+        r_D = 0.3
+        sx, sy = slips(v_x, v_y, om, r_D, car)
+        d = dynamic_forces(x_e, y_e, sx, sy, om, r_D, Fz, car)
+        return jnp.stack([d.F_x, d.F_y, d.dx_e, d.dy_e])
+
+    at_rest = jnp.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]) * car.Fz_N
+    lifted = jnp.zeros(6)
+    return jax.jacfwd(chain)(at_rest), jax.jacfwd(chain)(lifted), chain(at_rest)
+
+
+def test_gradients_finite_at_standstill(car: TMeasyParams) -> None:
+    j_rest, j_lift, val = _standstill_grads(car)
+    assert np.all(np.isfinite(np.asarray(j_rest)))
+    assert np.all(np.isfinite(np.asarray(j_lift)))
+    np.testing.assert_allclose(val, 0.0, atol=0.0)
+    # at rest the patch sticks: a small sliding speed only moves the deflection state,
+    # d(x_e')/d(v_x) -> -1 (up to d_x v_N / dF0x ~ 2e-4)
+    np.testing.assert_allclose(j_rest[2, 0], -1.0, rtol=1e-3)

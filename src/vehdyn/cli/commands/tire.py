@@ -39,7 +39,10 @@ def configure(p: argparse.ArgumentParser) -> None:
     _source(pl)
     pl.add_argument("--out", type=Path, required=True, help="output folder")
     pl.add_argument("--overwrite", action="store_true", help="write into a non-empty folder")
-    r = sub.add_parser("rig", help="flat-track test rig: steady-state sweep and slip-angle step")
+    r = sub.add_parser(
+        "rig",
+        help="flat-track test rig: slip-angle and slip sweeps (steady state), slip-angle step",
+    )
     _source(r)
     r.add_argument("--out", type=Path, required=True, help="output folder")
     r.add_argument("--speed", type=float, default=20.0, help="track speed [m/s] (default 20)")
@@ -153,6 +156,15 @@ def _rig(args: argparse.Namespace) -> int:
         header="alpha_deg,F_x_N,F_y_N,M_z_Nm",
         comments="",
     )
+    k = np.linspace(-0.6, 0.6, 61)
+    ol = steady_state_curve(rig, alpha=0.0, kappa=k, gamma=gamma, F_z=fz)
+    np.savetxt(
+        out / "steady_state_longitudinal.csv",
+        np.column_stack([k, ol["F_x"], ol["F_y"]]),
+        delimiter=",",
+        header="kappa,F_x_N,F_y_N",
+        comments="",
+    )
     a = np.deg2rad(args.alpha_deg)
     t = np.array([0.0, 0.05, 0.0500001, 0.5])
     res = sweep(
@@ -172,7 +184,10 @@ def _rig(args: argparse.Namespace) -> int:
         f"{float(o['F_y'].max()):.0f} N max over |alpha| <= 15 deg; step to "
         f"{args.alpha_deg:g} deg settles at {float(res['F_y'][-1]):.0f} N"
     )
-    print(f"files: {out / 'steady_state.csv'}, {out / 'step.csv'}, {out / 'step.png'}")
+    print(
+        f"files: {out / 'steady_state.csv'}, {out / 'steady_state_longitudinal.csv'}, "
+        f"{out / 'step.csv'}, {out / 'step.png'}"
+    )
     return 0
 
 
