@@ -1,0 +1,1 @@
+"""Suspension and steering kinematics (notes, chapter 1)."""

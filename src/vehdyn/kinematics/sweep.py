@@ -1,0 +1,301 @@
+"""Kinematic characteristics of a corner: outputs of one pose and sweeps over travel / rack.
+
+:func:`corner_channels` is the pure, differentiable map (hardpoints, travel, rack) -> named
+characteristics; :func:`sweep_travel` and :func:`sweep_rack` evaluate it along a grid with
+warm-started Newton solves (``lax.scan`` outwards from the design position), return the values
+and their exact derivatives with respect to the swept variable, and check the loop closure.
+
+Channels (all SI; angles in rad; "ratio" = element compression per wheel travel):
+
+==================  ========================================================================
+``wc_x/y/z``        wheel-centre position [m] (wheelbase change = Δwc_x)
+``axis_x/y/z``      wheel rotation axis e_yR (1.1) [-]
+``toe``             toe angle, Eq. (1.2), toe-in positive [rad]
+``camber``          camber angle, Eq. (1.4), top outwards positive [rad]
+``steer``           wheel heading angle −side·toe, positive to the left [rad]
+``cp_x/y/z``        contact point P on the flat track [m] (track change = 2 Δcp_y)
+``roll_center_z``   roll-centre height from the contact-point paths (section 4.2.3) [m]
+``tan_pitch_P``     dx/dz of the carrier point at P (brake support angle, section 3.4.5) [-]
+``tan_pitch_C``     dx/dz of the wheel centre (drive / inboard-brake support angle) [-]
+``spring_length``   spring length [m]; ``spring_ratio`` = −d(length)/d(travel) [-]
+``damper_length``   damper length [m]; ``damper_ratio`` likewise [-]
+``caster``          caster angle ν, Eq. (1.5) [rad]          (steered suspensions only)
+``kingpin``         kingpin inclination σ, Eq. (1.5) [rad]   (steered suspensions only)
+``lever_d``         disturbing-force lever d (Fig. 1.15) [m] (steered suspensions only)
+``n_K``, ``r_S``    kinematic kingpin offset and caster offset (Fig. 1.15) [m]
+==================  ========================================================================
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import partial
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from jax import Array
+
+from vehdyn.core.frames import rotation_from_vector
+from vehdyn.kinematics import geometry as geo
+from vehdyn.kinematics.solver import (
+    Mechanism,
+    carrier_point,
+    check_closure,
+    check_design,
+    solve_pose,
+    twist,
+)
+from vehdyn.kinematics.suspensions import design_axis, mechanism_for
+
+__all__ = [
+    "CHANNEL_UNITS",
+    "SweepResult",
+    "channel_names",
+    "corner_channels",
+    "sweep_rack",
+    "sweep_travel",
+]
+
+CHANNEL_UNITS = {
+    "wc_x": "m",
+    "wc_y": "m",
+    "wc_z": "m",
+    "axis_x": "-",
+    "axis_y": "-",
+    "axis_z": "-",
+    "toe": "rad",
+    "camber": "rad",
+    "steer": "rad",
+    "cp_x": "m",
+    "cp_y": "m",
+    "cp_z": "m",
+    "roll_center_z": "m",
+    "tan_pitch_P": "-",
+    "tan_pitch_C": "-",
+    "spring_length": "m",
+    "spring_ratio": "-",
+    "damper_length": "m",
+    "damper_ratio": "-",
+    "caster": "rad",
+    "kingpin": "rad",
+    "lever_d": "m",
+    "n_K": "m",
+    "r_S": "m",
+}
+
+
+def channel_names(mech: Mechanism) -> tuple[str, ...]:
+    """The channels :func:`corner_channels` returns for ``mech`` (static)."""
+    names = list(CHANNEL_UNITS)[:15]
+    if mech.spring is not None:
+        names += ["spring_length", "spring_ratio"]
+    if mech.damper is not None:
+        names += ["damper_length", "damper_ratio"]
+    if mech.kingpin is not None:
+        names += ["caster", "kingpin", "lever_d", "n_K", "r_S"]
+    return tuple(names)
+
+
+def _travel_vec(mech: Mechanism, s: Array) -> Array:
+    return jnp.full((mech.n_travel,), s)
+
+
+def corner_channels(mech: Mechanism, hp: Any, q: Array, travel: Array, rack: Array) -> Array:
+    """Characteristics of the corner in pose ``q`` (closed at ``travel``, ``rack``) -> (n_ch,).
+
+    Rates per unit travel come from the implicit-function theorem, ``dq/ds = -F_q^{-1} F_s``
+    (parallel travel of both wheels for a solid axle); the virtual kingpin from the carrier
+    twist per unit rack travel.  Order of the result: :func:`channel_names`.
+    """
+    trav = _travel_vec(mech, travel)
+    c0 = mech.reference(hp)
+    m0 = mech.wheel_centre(hp)
+    side = jnp.sign(m0[1])
+    e0 = design_axis(hp.toe0, hp.camber0, side)
+
+    def geom(qq: Array) -> dict[str, Array]:
+        m = carrier_point(qq, c0, m0)
+        e = rotation_from_vector(qq[3:]) @ e0
+        p, _, _ = geo.contact_point(m, e, hp.r_static)
+        out = {"m": m, "e": e, "p": p}
+        if mech.spring is not None:
+            a, b = mech.spring(qq, hp)
+            out["spring"] = jnp.linalg.norm(a - b)
+        if mech.damper is not None:
+            a, b = mech.damper(qq, hp)
+            out["damper"] = jnp.linalg.norm(a - b)
+        return out
+
+    def res(qq: Array, tt: Array, uu: Array) -> Array:
+        return mech.residual(qq, hp, tt, uu)
+
+    jac = jax.jacfwd(res)(q, trav, rack)
+    f_s = jax.jvp(lambda tt: res(q, tt, rack), (trav,), (jnp.ones_like(trav),))[1]
+    dq_s = -jnp.linalg.solve(jac, f_s)
+    g, dg = jax.jvp(geom, (q,), (dq_s,))
+    m, e, p = g["m"], g["e"], g["p"]
+    ref = c0 + q[:3]
+    v_ref, w_s = twist(q, dq_s)
+    v_p = v_ref + jnp.cross(w_s, p - ref)
+    dm = dg["m"]
+
+    if mech.n_travel == 2:
+        f_r = jax.jvp(lambda tt: res(q, tt, rack), (trav,), (jnp.array([1.0, -1.0]),))[1]
+        v_r, w_r = twist(q, -jnp.linalg.solve(jac, f_r))
+        pt, ax = geo.screw_axis(v_r, w_r, ref)
+        lam = (ref[0] - pt[0]) / ax[0]
+        rc = pt[2] + lam * ax[2]
+    else:
+        rc = geo.roll_center_height(p[1], p[2], dg["p"][1], dg["p"][2])
+
+    toe = geo.toe_angle(e, side)
+    vals = [
+        m[0],
+        m[1],
+        m[2],
+        e[0],
+        e[1],
+        e[2],
+        toe,
+        geo.camber_angle(e, side),
+        -side * toe,
+        p[0],
+        p[1],
+        p[2],
+        rc,
+        v_p[0] / v_p[2],
+        dm[0] / dm[2],
+    ]
+    if mech.spring is not None:
+        vals += [g["spring"], -dg["spring"]]
+    if mech.damper is not None:
+        vals += [g["damper"], -dg["damper"]]
+    if mech.kingpin is not None:
+        f_u = jax.jvp(lambda uu: res(q, trav, uu), (jnp.asarray(rack, dtype=float),), (1.0,))[1]
+        v_u, w_u = twist(q, -jnp.linalg.solve(jac, f_u))
+        kp, e_s = mech.kingpin(q, hp, v_u, w_u)
+        e_s = jnp.where(e_s[2] < 0.0, -e_s, e_s)
+        off = geo.steering_offsets(kp, e_s, m, e, hp.r_static, side, track_height=p[2])
+        vals += [
+            geo.caster_angle(e_s),
+            geo.kingpin_inclination(e_s, side),
+            off["d"],
+            off["n_K"],
+            off["r_S"],
+        ]
+    return jnp.stack([jnp.asarray(v, dtype=float) for v in vals])
+
+
+def _point_fn(mech: Mechanism, hp: Any, base: Array, step: Array, n_up: int) -> Any:
+    """Scan step at ``(travel, rack) = base + x * step`` (one compiled sweep for both)."""
+
+    def point(
+        carry: tuple[Array, Array], x: Array
+    ) -> tuple[tuple[Array, Array], tuple[Array, Array, Array, Array]]:
+        q_prev, k = carry
+        q_prev = jnp.where(k == n_up, jnp.zeros(6), q_prev)  # restart at the design pose
+
+        def chans(xx: Array) -> tuple[Array, Array]:
+            s, u = base + xx * step
+            q = solve_pose(mech, hp, _travel_vec(mech, s), u, q_prev)
+            return corner_channels(mech, hp, q, s, u), q
+
+        (c, q), (dc, _) = jax.jvp(chans, (x,), (jnp.ones_like(x),))
+        s, u = base + x * step
+        r = mech.residual(q, hp, _travel_vec(mech, s), u)
+        return (q, k + 1), (q, c, dc, r)
+
+    return point
+
+
+@partial(jax.jit, static_argnums=(0, 3))
+def _sweep(
+    mech: Mechanism, hp: Any, grid: Array, i0: int, base: Array, step: Array
+) -> tuple[Array, ...]:
+    """One ``lax.scan``: from the design pose up the grid, then from the design pose down."""
+    n = grid.shape[0]
+    order = np.concatenate([np.arange(i0, n), np.arange(i0 - 1, -1, -1)]).astype(int)
+    inverse = np.argsort(order)
+    point = _point_fn(mech, hp, base, step, n - i0)
+    _, out = jax.lax.scan(point, (jnp.zeros(6), jnp.asarray(0)), grid[order])
+    return tuple(o[inverse] for o in out)
+
+
+@dataclasses.dataclass(frozen=True)
+class SweepResult:
+    """Characteristics along a travel or rack grid (concrete NumPy arrays).
+
+    ``values[name]`` and ``slopes[name]`` (derivative with respect to ``variable``) per channel;
+    ``pose`` (n, 6); ``residual`` (n, 6) of the closed loops [m].
+    """
+
+    mechanism: str
+    variable: str
+    grid: np.ndarray
+    channels: tuple[str, ...]
+    values: dict[str, np.ndarray]
+    slopes: dict[str, np.ndarray]
+    pose: np.ndarray
+    residual: np.ndarray
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.values[name]
+
+
+def _run(mech: Mechanism | None, hp: Any, grid: Any, var: str, fixed: float) -> SweepResult:
+    mech = mechanism_for(hp) if mech is None else mech
+    g = np.asarray(grid, dtype=float)
+    if g.ndim != 1 or g.size < 2 or np.any(np.diff(g) <= 0):
+        from vehdyn.core.errors import ParameterError
+
+        raise ParameterError(
+            f"sweep grid: expected an increasing 1-D array of >= 2 values, got shape {g.shape}"
+        )
+    if var == "rack" and not mech.steered:
+        from vehdyn.core.errors import ParameterError
+
+        raise ParameterError(f"sweep_rack: {mech.name} has no steering (rack) input")
+    check_design(mech, hp)
+    i0 = int(np.searchsorted(g, 0.0))
+    if var == "travel":
+        base, step = jnp.array([0.0, fixed]), jnp.array([1.0, 0.0])
+    else:
+        base, step = jnp.array([fixed, 0.0]), jnp.array([0.0, 1.0])
+    q, c, dc, r = _sweep(mech, hp, jnp.asarray(g), i0, base, step)
+    r = np.asarray(r)
+    trav = g if var == "travel" else np.full_like(g, fixed)
+    rack = g if var == "rack" else np.full_like(g, fixed)
+    check_closure(mech, r, trav, rack)
+    names = channel_names(mech)
+    c, dc = np.asarray(c), np.asarray(dc)
+    return SweepResult(
+        mechanism=mech.name,
+        variable=var,
+        grid=g,
+        channels=names,
+        values={n: c[:, i] for i, n in enumerate(names)},
+        slopes={n: dc[:, i] for i, n in enumerate(names)},
+        pose=np.asarray(q),
+        residual=r,
+    )
+
+
+def sweep_travel(
+    hp: Any, travel: Any, *, rack: float = 0.0, mech: Mechanism | None = None
+) -> SweepResult:
+    """Characteristics over the wheel travel grid ``travel`` [m] at fixed ``rack`` [m].
+
+    Raises :class:`~vehdyn.kinematics.solver.KinematicsError` naming the constraint and the
+    travel where the loops cannot be closed, :class:`~vehdyn.ParameterError` for hardpoints
+    that do not fix the carrier.
+    """
+    return _run(mech, hp, travel, "travel", rack)
+
+
+def sweep_rack(
+    hp: Any, rack: Any, *, travel: float = 0.0, mech: Mechanism | None = None
+) -> SweepResult:
+    """Characteristics over the rack-travel grid ``rack`` [m] at fixed wheel ``travel`` [m]."""
+    return _run(mech, hp, rack, "rack", travel)
