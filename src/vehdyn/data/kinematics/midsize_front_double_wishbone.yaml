@@ -3,7 +3,7 @@ provenance: >-
   Representative short-long-arm double-wishbone front corner of a mid-size passenger car
   (track 1.56 m, 215/55 R17 tire, static radius 0.305 m), laid out by the vehdyn developers
   from typical published proportions (upper arm about 60 % of the lower arm, kingpin
-  inclination about 6 deg, caster about 3 deg, tie rod behind the axle); not the data of a
+  inclination about 6 deg, caster about 3 deg, tie rod behind the axle, inner tie-rod height set for a bump steer of -0.02 rad/m); not the data of a
   particular vehicle.  Left corner, vehicle frame: origin on the ground below the front-axle
   centre, x forward, y left, z up; design (static-load) position; metres and radians.
 params:
@@ -13,7 +13,7 @@ params:
   upper_front: [0.12, 0.48, 0.50]
   upper_rear: [-0.12, 0.49, 0.51]
   upper_outer: [-0.02, 0.68, 0.52]
-  tie_inner: [-0.14, 0.40, 0.20]
+  tie_inner: [-0.14, 0.40, 0.2075]
   tie_outer: [-0.13, 0.70, 0.20]
   wheel_center: [0.0, 0.78, 0.305]
   spring_body: [-0.02, 0.55, 0.70]
