@@ -1,1 +1,69 @@
-"""Suspension and steering kinematics (notes, chapter 1)."""
+"""Suspension and steering kinematics (notes, chapter 1; roll centre 4.2.3; pitch pole 3.4.5).
+
+* :mod:`.geometry` -- toe, camber, caster, kingpin inclination, offsets, screw axis, Ackermann;
+* :mod:`.solver` -- differentiable Newton loop closure, :class:`KinematicsError`;
+* :mod:`.suspensions` -- hardpoint sets and mechanisms (double wishbone, McPherson, five-link,
+  semi-trailing / trailing arm / swing axle, twist beam, four-link solid axle);
+* :mod:`.sweep` -- characteristics over wheel and rack travel;
+* :mod:`.steering` -- rack and pinion, steering trapezoid, Ackermann deviation;
+* :mod:`.tables` -- characteristic tables, file format, smooth JAX lookup;
+* :mod:`.data` -- the built-in hardpoint files.
+
+See ``docs/kinematics.md``.
+"""
+
+from vehdyn.kinematics.solver import KinematicsError, solve_pose
+from vehdyn.kinematics.steering import (
+    RackPinionParams,
+    SteeringResult,
+    TrapezoidParams,
+    rack_and_pinion,
+    trapezoid_steering,
+)
+from vehdyn.kinematics.suspensions import (
+    ArmHardpoints,
+    DoubleWishboneHardpoints,
+    McPhersonHardpoints,
+    MultiLinkHardpoints,
+    SolidAxleHardpoints,
+    TwistBeamHardpoints,
+    mechanism_for,
+    mirror,
+)
+from vehdyn.kinematics.sweep import SweepResult, corner_channels, sweep_rack, sweep_travel
+from vehdyn.kinematics.tables import (
+    KinematicTable,
+    load_table,
+    lookup,
+    lookup_channel,
+    save_table,
+    table_from_sweep,
+)
+
+__all__ = [
+    "ArmHardpoints",
+    "DoubleWishboneHardpoints",
+    "KinematicTable",
+    "KinematicsError",
+    "McPhersonHardpoints",
+    "MultiLinkHardpoints",
+    "RackPinionParams",
+    "SolidAxleHardpoints",
+    "SteeringResult",
+    "SweepResult",
+    "TrapezoidParams",
+    "TwistBeamHardpoints",
+    "corner_channels",
+    "load_table",
+    "lookup",
+    "lookup_channel",
+    "mechanism_for",
+    "mirror",
+    "rack_and_pinion",
+    "save_table",
+    "solve_pose",
+    "sweep_rack",
+    "sweep_travel",
+    "table_from_sweep",
+    "trapezoid_steering",
+]

@@ -42,11 +42,13 @@ from vehdyn.kinematics.geometry import screw_axis, unit
 from vehdyn.kinematics.solver import Mechanism, carrier_point, carrier_points
 
 __all__ = [
+    "ARM",
     "ARM_KINDS",
     "DOUBLE_WISHBONE",
     "MCPHERSON",
     "MULTI_LINK",
     "SOLID_AXLE",
+    "TWIST_BEAM",
     "SUSPENSION_TYPES",
     "ArmHardpoints",
     "DoubleWishboneHardpoints",
@@ -476,20 +478,17 @@ def _arm_residual(q: Array, hp: ArmHardpoints, travel: Array, rack: Array) -> Ar
 _AXIS_NAMES = ("pivot_a_x", "pivot_a_y", "pivot_a_z", "axis_1", "axis_2", "wheel_travel")
 
 
-def _arm_mechanism(name: str) -> Mechanism:
-    return Mechanism(
-        name=name,
-        constraint_names=_AXIS_NAMES,
-        n_travel=1,
-        residual=_arm_residual,
-        reference=lambda hp: hp.wheel_center,
-        wheel_centre=lambda hp: hp.wheel_center,
-        spring=_carrier_element("spring_body", "spring_arm"),
-        damper=_carrier_element("damper_body", "damper_arm"),
-    )
-
-
-ARM_MECHANISMS = {k: _arm_mechanism(k) for k in ARM_KINDS}
+ARM = Mechanism(
+    name="arm",
+    constraint_names=_AXIS_NAMES,
+    n_travel=1,
+    residual=_arm_residual,
+    reference=lambda hp: hp.wheel_center,
+    wheel_centre=lambda hp: hp.wheel_center,
+    spring=_carrier_element("spring_body", "spring_arm"),
+    damper=_carrier_element("damper_body", "damper_arm"),
+)
+"""One mechanism for all arm kinds (they differ in the hardpoints only; one compilation)."""
 
 
 # ------------------------------------------------------------------------------- twist beam
@@ -658,7 +657,7 @@ def mechanism_for(hp: Any) -> Mechanism:
     if isinstance(hp, MultiLinkHardpoints):
         return MULTI_LINK
     if isinstance(hp, ArmHardpoints):
-        return ARM_MECHANISMS[hp.kind]
+        return ARM
     if isinstance(hp, TwistBeamHardpoints):
         return TWIST_BEAM
     if isinstance(hp, SolidAxleHardpoints):

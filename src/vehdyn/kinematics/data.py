@@ -1,0 +1,42 @@
+"""The built-in hardpoint files ``vehdyn/data/kinematics/<name>.yaml`` (paths only).
+
+The files use the parameter-file format of :mod:`vehdyn.io.config` (``type`` = hardpoint class
+name, ``provenance``, ``params``); read them with ``vehdyn.io.config.load_params`` (the edge
+layer), e.g. ``load_params(SUSPENSION_TYPES[type], hardpoint_path(name))``.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from vehdyn.core.errors import ConfigError
+
+__all__ = ["BUILTIN_AXLES", "hardpoint_path", "list_hardpoints"]
+
+BUILTIN_AXLES = {
+    "midsize": ("midsize_front_double_wishbone", "midsize_rear_multi_link"),
+    "compact": ("compact_front_mcpherson", "compact_rear_twist_beam"),
+    "sedan": (None, "sedan_rear_semi_trailing_arm"),
+    "coach": (None, "coach_rear_solid_axle"),
+}
+"""Vehicle -> (front, rear) hardpoint file names (``None``: not provided)."""
+
+
+def _root() -> Path:
+    return Path(str(resources.files("vehdyn") / "data" / "kinematics"))
+
+
+def list_hardpoints() -> list[str]:
+    """Names of the built-in hardpoint files."""
+    return sorted(p.stem for p in _root().glob("*.yaml"))
+
+
+def hardpoint_path(name: str) -> Path:
+    """Path of the built-in hardpoint file ``name`` (without ``.yaml``)."""
+    p = _root() / f"{name}.yaml"
+    if not p.is_file():
+        raise ConfigError(
+            f"hardpoint set {name!r} not found; built-in sets: {', '.join(list_hardpoints())}"
+        )
+    return p

@@ -1,0 +1,191 @@
+"""Steering systems (notes, section 1.3) and the Ackermann deviation (section 4.1.2).
+
+* Rack and pinion (1.3.2): the steering box turns the steering-wheel angle δ_L into the rack
+  travel ``u_z = c δ_L`` (c = rack travel per steering-wheel angle); the tie rods and the
+  suspension kinematics turn it into the wheel steering angles δ1(u_z), δ2(u_z).  Both corners
+  are solved with the full hardpoint mechanism (:func:`rack_and_pinion`).
+* Steering trapezoid / drag link of a solid axle (1.3.4): the track rod transmits the rotation
+  of the left wheel to the right wheel, δ2 = δ2(δ1) (:func:`trapezoid_steering`; planar model
+  in the plane normal to the kingpins, kingpin inclination and caster neglected).
+
+Steering angles are positive to the left (counter-clockwise seen from above).  In a left turn
+the left wheel is the inner wheel: δ2 of Eq. (4.2) is the inner, δ1 of Eq. (4.3) the outer
+wheel's angle, and the Ackermann deviation is Δδ1 = δ1^a − δ1^A with δ1^A from Eq. (4.4).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from jax import Array
+
+from vehdyn.core.params import param, parameters
+from vehdyn.kinematics.geometry import ackermann_outer_angle
+from vehdyn.kinematics.solver import newton
+from vehdyn.kinematics.suspensions import mirror
+from vehdyn.kinematics.sweep import SweepResult, sweep_rack
+
+__all__ = [
+    "RackPinionParams",
+    "SteeringResult",
+    "TrapezoidParams",
+    "rack_and_pinion",
+    "trapezoid_angle",
+    "trapezoid_steering",
+]
+
+
+@parameters
+class RackPinionParams:
+    """Rack-and-pinion steering box and the vehicle data needed for the Ackermann reference."""
+
+    rack_gain: float = param("m/rad", "rack travel per steering-wheel angle (pinion radius)", gt=0)
+    rack_stroke: float = param("m", "rack travel from centre to either end stop", gt=0)
+    wheelbase: float = param("m", "wheelbase a of Eq. (4.2)", gt=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class SteeringResult:
+    """Steering characteristics over the steering range (NumPy arrays, rad and m).
+
+    ``delta_L`` steering-wheel angle; ``rack`` rack travel; ``delta_left``, ``delta_right``
+    wheel steering angles; ``delta_inner``/``delta_outer`` (δ2, δ1); ``ackermann_outer`` δ1^A
+    from (4.4); ``ackermann_deviation`` Δδ1; ``ratio`` overall steering ratio
+    dδ_L / d((δ1 + δ2)/2); ``track`` b and ``wheelbase`` a used in (4.4).
+    """
+
+    delta_L: np.ndarray
+    rack: np.ndarray
+    delta_left: np.ndarray
+    delta_right: np.ndarray
+    delta_inner: np.ndarray
+    delta_outer: np.ndarray
+    ackermann_outer: np.ndarray
+    ackermann_deviation: np.ndarray
+    ratio: np.ndarray
+    track: float
+    wheelbase: float
+    left: SweepResult | None = None
+    right: SweepResult | None = None
+
+
+def _finish(
+    delta_L: np.ndarray,
+    rack: np.ndarray,
+    dl: np.ndarray,
+    dr: np.ndarray,
+    ratio: np.ndarray,
+    track: float,
+    wheelbase: float,
+    **extra: Any,
+) -> SteeringResult:
+    left_turn = (dl + dr) > 0
+    inner = np.where(left_turn, dl, dr)
+    outer = np.where(left_turn, dr, dl)
+    ack = np.asarray(ackermann_outer_angle(jnp.asarray(inner), wheelbase, track))
+    return SteeringResult(
+        delta_L=delta_L,
+        rack=rack,
+        delta_left=dl,
+        delta_right=dr,
+        delta_inner=inner,
+        delta_outer=outer,
+        ackermann_outer=ack,
+        ackermann_deviation=outer - ack,
+        ratio=ratio,
+        track=track,
+        wheelbase=wheelbase,
+        **extra,
+    )
+
+
+def rack_and_pinion(hp_left: Any, p: RackPinionParams, *, n: int = 41) -> SteeringResult:
+    """Wheel steering angles over the full rack stroke for a steered corner (left hardpoints).
+
+    The right corner is the mirror image of ``hp_left``; both inner tie-rod joints move by the
+    rack travel u along +y.  The sign of the steering-wheel angle is chosen so that δ_L > 0
+    steers to the left.  The track b of (4.4) is the contact-point track at straight ahead.
+    """
+    u = np.linspace(-float(p.rack_stroke), float(p.rack_stroke), int(n))
+    left = sweep_rack(hp_left, u)
+    right = sweep_rack(mirror(hp_left), u)
+    i0 = int(np.argmin(np.abs(u)))
+    dl = left["steer"] - left["steer"][i0]
+    dr = right["steer"] - right["steer"][i0]
+    dmean = 0.5 * (left.slopes["steer"] + right.slopes["steer"])
+    sign = float(np.sign(dmean[i0]))
+    delta_L = sign * u / float(p.rack_gain)
+    ratio = 1.0 / (float(p.rack_gain) * np.abs(dmean))
+    track = float(left["cp_y"][i0] - right["cp_y"][i0])
+    return _finish(delta_L, u, dl, dr, ratio, track, float(p.wheelbase), left=left, right=right)
+
+
+@parameters
+class TrapezoidParams:
+    """Planar steering trapezoid of a solid axle (kingpins, steering arms, track rod)."""
+
+    kingpin_track: float = param("m", "distance of the two kingpins", gt=0)
+    arm_length: float = param("m", "steering-arm length (kingpin to track-rod joint)", gt=0)
+    arm_angle: float = param(
+        "rad", "inward inclination of the (rearward) steering arms from the x axis", gt=-0.8, lt=0.8
+    )
+    wheelbase: float = param("m", "wheelbase a of Eq. (4.2)", gt=0)
+    track: float = param("m", "track width b of Eq. (4.3)", gt=0)
+    steering_ratio: float = param("-", "steering-box ratio δ_L / δ1", gt=0)
+
+    def _validate(self) -> None:
+        if 2 * float(self.arm_length) * np.sin(abs(float(self.arm_angle))) >= float(
+            self.kingpin_track
+        ):
+            self._fail("arm_length", "arms shorter than half the kingpin track / sin(arm_angle)")
+
+
+def _arm_ends(p: TrapezoidParams, d1: Array, d2: Array) -> tuple[Array, Array]:
+    k, arm, lam = p.kingpin_track, p.arm_length, p.arm_angle
+    a1 = jnp.array([-arm * jnp.cos(lam + d1), 0.5 * k - arm * jnp.sin(lam + d1)])
+    a2 = jnp.array([-arm * jnp.cos(lam - d2), -0.5 * k + arm * jnp.sin(lam - d2)])
+    return a1, a2
+
+
+def trapezoid_angle(p: TrapezoidParams, delta_left: Array) -> Array:
+    """Right-wheel angle δ_right [rad] for the left-wheel angle ``delta_left`` (track-rod closure).
+
+    Arms point rearwards, inclined inwards by ``arm_angle``; the track-rod length is the design
+    distance of the arm ends.  Newton's method on the single closure equation; differentiable.
+    """
+    a1_0, a2_0 = _arm_ends(p, 0.0, 0.0)
+    length = jnp.linalg.norm(a1_0 - a2_0)
+
+    def f(d2: Array) -> Array:
+        a1, a2 = _arm_ends(p, delta_left, d2[0])
+        return jnp.atleast_1d(jnp.linalg.norm(a1 - a2) - length)
+
+    def tangent_solve(g: Any, y: Array) -> Array:
+        return jnp.linalg.solve(jax.jacobian(g)(y), y)
+
+    d2 = jax.lax.custom_root(
+        f, jnp.atleast_1d(delta_left), lambda fun, x0: newton(fun, x0, max_step=0.2), tangent_solve
+    )
+    return d2[0]
+
+
+def trapezoid_steering(p: TrapezoidParams, max_left: float, *, n: int = 41) -> SteeringResult:
+    """Steering characteristics of a trapezoid (drag-link steering) for δ_left in ±``max_left``."""
+    d1 = np.linspace(-max_left, max_left, int(n))
+    f = jax.jit(jax.vmap(lambda d: trapezoid_angle(p, d)))
+    dr = np.asarray(f(jnp.asarray(d1)))
+    mean = 0.5 * (d1 + dr)
+    ratio = float(p.steering_ratio) * np.gradient(d1, mean)
+    return _finish(
+        float(p.steering_ratio) * d1,
+        np.zeros_like(d1),
+        d1,
+        dr,
+        ratio,
+        float(p.track),
+        float(p.wheelbase),
+    )
