@@ -191,16 +191,19 @@ def check_closure(
     )
 
 
-def check_design(mech: Mechanism, hp: Any) -> None:
+def check_design(mech: Mechanism, hp: Any, jac: Any = None) -> None:
     """Raise :class:`ParameterError` if the design position is singular (inconsistent hardpoints).
 
     At the design pose the residual vanishes by construction; its Jacobian must be regular,
     otherwise the joints do not determine the pose (e.g. coincident pivots, links along one
-    line).  The message names the constraint that depends on the others.
+    line).  The message names the constraint that depends on the others.  ``jac``: the
+    Jacobian at the design pose if already computed.
     """
-    z = jnp.zeros(6)
-    trav = jnp.zeros(mech.n_travel)
-    jac = np.asarray(jax.jacfwd(lambda q: mech.residual(q, hp, trav, 0.0))(z))
+    if jac is None:
+        z = jnp.zeros(6)
+        trav = jnp.zeros(mech.n_travel)
+        jac = jax.jit(jax.jacfwd(lambda q: mech.residual(q, hp, trav, 0.0)))(z)
+    jac = np.asarray(jac)
     if not np.all(np.isfinite(jac)):
         raise ParameterError(
             f"{type(hp).__name__}: {mech.name} constraint Jacobian is not finite at the design "

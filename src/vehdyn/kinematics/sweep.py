@@ -3,7 +3,13 @@
 :func:`corner_channels` is the pure, differentiable map (hardpoints, travel, rack) -> named
 characteristics; :func:`sweep_travel` and :func:`sweep_rack` evaluate it along a grid with
 warm-started Newton solves (``lax.scan`` outwards from the design position), return the values
-and their exact derivatives with respect to the swept variable, and check the loop closure.
+and their derivatives with respect to the swept variable, and check the loop closure.
+
+Rates inside a channel (``spring_ratio``, ``roll_center_z``, ``tan_pitch_*``, the virtual
+kingpin) are exact implicit-function derivatives.  The ``slopes`` of the channels along the
+sweep come from a not-a-knot cubic spline through the swept values (error O(h^3) in the grid
+step h; a full forward-mode derivative of every channel would double the compiled graph);
+:func:`corner_channels` under ``jax.jvp`` gives exact slopes where they are needed.
 
 Channels (all SI; angles in rad; "ratio" = element compression per wheel travel):
 
@@ -36,6 +42,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 from jax import Array
+from scipy.interpolate import CubicSpline
 
 from vehdyn.core.frames import rotation_from_vector
 from vehdyn.kinematics import geometry as geo
@@ -44,7 +51,7 @@ from vehdyn.kinematics.solver import (
     carrier_point,
     check_closure,
     check_design,
-    solve_pose,
+    newton,
     twist,
 )
 from vehdyn.kinematics.suspensions import design_axis, mechanism_for
@@ -188,39 +195,42 @@ def corner_channels(mech: Mechanism, hp: Any, q: Array, travel: Array, rack: Arr
     return jnp.stack([jnp.asarray(v, dtype=float) for v in vals])
 
 
-def _point_fn(mech: Mechanism, hp: Any, base: Array, step: Array, n_up: int) -> Any:
+def _point_fn(mech: Mechanism, hp: Any, base: Array, step: Array, n_up: Array) -> Any:
     """Scan step at ``(travel, rack) = base + x * step`` (one compiled sweep for both)."""
 
     def point(
         carry: tuple[Array, Array], x: Array
-    ) -> tuple[tuple[Array, Array], tuple[Array, Array, Array, Array]]:
+    ) -> tuple[tuple[Array, Array], tuple[Array, Array, Array]]:
         q_prev, k = carry
         q_prev = jnp.where(k == n_up, jnp.zeros(6), q_prev)  # restart at the design pose
-
-        def chans(xx: Array) -> tuple[Array, Array]:
-            s, u = base + xx * step
-            q = solve_pose(mech, hp, _travel_vec(mech, s), u, q_prev)
-            return corner_channels(mech, hp, q, s, u), q
-
-        (c, q), (dc, _) = jax.jvp(chans, (x,), (jnp.ones_like(x),))
         s, u = base + x * step
-        r = mech.residual(q, hp, _travel_vec(mech, s), u)
-        return (q, k + 1), (q, c, dc, r)
+        trav = _travel_vec(mech, s)
+        q = newton(lambda qq: mech.residual(qq, hp, trav, u), q_prev)
+        c = corner_channels(mech, hp, q, s, u)
+        r = mech.residual(q, hp, trav, u)
+        return (q, k + 1), (q, c, r)
 
     return point
 
 
-@partial(jax.jit, static_argnums=(0, 3))
+@partial(jax.jit, static_argnums=(0,))
 def _sweep(
-    mech: Mechanism, hp: Any, grid: Array, i0: int, base: Array, step: Array
+    mech: Mechanism, hp: Any, grid: Array, i0: Array, base: Array, step: Array
 ) -> tuple[Array, ...]:
-    """One ``lax.scan``: from the design pose up the grid, then from the design pose down."""
+    """One ``lax.scan``: from the design pose up the grid, then from the design pose down.
+
+    ``i0`` (first grid index >= 0) is traced, so grids of one length share one compilation.
+    Also returns the constraint Jacobian at the design pose (for :func:`check_design`).
+    """
     n = grid.shape[0]
-    order = np.concatenate([np.arange(i0, n), np.arange(i0 - 1, -1, -1)]).astype(int)
-    inverse = np.argsort(order)
-    point = _point_fn(mech, hp, base, step, n - i0)
+    k = jnp.arange(n)
+    n_up = n - i0
+    order = jnp.where(k < n_up, i0 + k, i0 - 1 - (k - n_up))
+    inverse = jnp.argsort(order)
+    point = _point_fn(mech, hp, base, step, n_up)
     _, out = jax.lax.scan(point, (jnp.zeros(6), jnp.asarray(0)), grid[order])
-    return tuple(o[inverse] for o in out)
+    jac0 = jax.jacfwd(lambda q: mech.residual(q, hp, jnp.zeros(mech.n_travel), 0.0))(jnp.zeros(6))
+    return (*(o[inverse] for o in out), jac0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -257,19 +267,24 @@ def _run(mech: Mechanism | None, hp: Any, grid: Any, var: str, fixed: float) -> 
         from vehdyn.core.errors import ParameterError
 
         raise ParameterError(f"sweep_rack: {mech.name} has no steering (rack) input")
-    check_design(mech, hp)
     i0 = int(np.searchsorted(g, 0.0))
     if var == "travel":
         base, step = jnp.array([0.0, fixed]), jnp.array([1.0, 0.0])
     else:
         base, step = jnp.array([fixed, 0.0]), jnp.array([0.0, 1.0])
-    q, c, dc, r = _sweep(mech, hp, jnp.asarray(g), i0, base, step)
+    q, c, r, jac0 = _sweep(mech, hp, jnp.asarray(g), jnp.asarray(i0), base, step)
+    check_design(mech, hp, np.asarray(jac0))
     r = np.asarray(r)
     trav = g if var == "travel" else np.full_like(g, fixed)
     rack = g if var == "rack" else np.full_like(g, fixed)
     check_closure(mech, r, trav, rack)
     names = channel_names(mech)
-    c, dc = np.asarray(c), np.asarray(dc)
+    c = np.asarray(c)
+    dc = (
+        CubicSpline(g, c, axis=0, bc_type="not-a-knot").derivative()(g)
+        if g.size > 2
+        else np.gradient(c, g, axis=0)
+    )
     return SweepResult(
         mechanism=mech.name,
         variable=var,
