@@ -102,7 +102,7 @@ def lookup(table: KinematicTable, x: Array) -> Array:
     Pure JAX: jittable, vmappable (e.g. over corners with stacked tables) and differentiable in
     ``x`` and in the table entries.
     """
-    vals, slopes = table.values, table.slopes
+    vals, slopes = jnp.asarray(table.values), jnp.asarray(table.slopes)
     n = vals.shape[1]
     x_end = table.x0 + (n - 1) * table.dx
     xc = jnp.clip(x, table.x0, x_end)
