@@ -43,7 +43,7 @@ def _trapezoid(arm_angle: float) -> TrapezoidParams:
         arm_length=0.25,
         arm_angle=arm_angle,
         wheelbase=4.0,
-        track=1.9,
+        track=1.7,  # Ackermann reference with the kingpin track (planar linkage)
         steering_ratio=20.0,
     )
 
