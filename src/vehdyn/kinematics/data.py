@@ -12,7 +12,7 @@ from pathlib import Path
 
 from vehdyn.core.errors import ConfigError
 
-__all__ = ["BUILTIN_AXLES", "hardpoint_path", "list_hardpoints"]
+__all__ = ["BUILTIN_AXLES", "STEERING", "TRAPEZOIDS", "hardpoint_path", "list_hardpoints"]
 
 BUILTIN_AXLES = {
     "midsize": ("midsize_front_double_wishbone", "midsize_rear_multi_link"),
@@ -22,18 +22,37 @@ BUILTIN_AXLES = {
 }
 """Vehicle -> (front, rear) hardpoint file names (``None``: not provided)."""
 
+STEERING = {
+    "midsize_front_double_wishbone": "midsize_rack_and_pinion",
+    "compact_front_mcpherson": "compact_rack_and_pinion",
+}
+"""Steered hardpoint set -> its steering-box file (``RackPinionParams``)."""
+
+TRAPEZOIDS = ("coach_front_trapezoid",)
+"""Steering trapezoids (``TrapezoidParams``) of solid front axles."""
+
+HARDPOINT_TYPES = (
+    "DoubleWishboneHardpoints",
+    "McPhersonHardpoints",
+    "MultiLinkHardpoints",
+    "ArmHardpoints",
+    "TwistBeamHardpoints",
+    "SolidAxleHardpoints",
+)
+
 
 def _root() -> Path:
     return Path(str(resources.files("vehdyn") / "data" / "kinematics"))
 
 
 def list_hardpoints() -> list[str]:
-    """Names of the built-in hardpoint files."""
-    return sorted(p.stem for p in _root().glob("*.yaml"))
+    """Names of the built-in hardpoint files (suspension geometry, not steering boxes)."""
+    steer = set(STEERING.values()) | set(TRAPEZOIDS)
+    return sorted(p.stem for p in _root().glob("*.yaml") if p.stem not in steer)
 
 
 def hardpoint_path(name: str) -> Path:
-    """Path of the built-in hardpoint file ``name`` (without ``.yaml``)."""
+    """Path of the built-in kinematics file ``name`` (without ``.yaml``)."""
     p = _root() / f"{name}.yaml"
     if not p.is_file():
         raise ConfigError(
