@@ -1,0 +1,163 @@
+"""Chapter 1 of the notes: suspension and steering kinematics of the built-in axles.
+
+Chapter 1 defines the wheel and steering geometry (section 1.4) without printing numbers, so
+the reproduction records (a) checks of the definitions (1.2)-(1.5) on constructed orientations
+(reference = the constructed angle) and (b) the characteristics of the built-in axles
+(reference: none), with figures of toe, camber, track and roll-centre height over wheel
+travel, the Ackermann deviation over the steering range (4.4) and linkage wire-frames.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import jax.numpy as jnp
+import numpy as np
+
+from vehdyn.cli.commands.kinematics import analyse_axle, load_hardpoints
+from vehdyn.core.frames import rot_x, rot_z
+from vehdyn.io.config import load_params
+from vehdyn.kinematics import RackPinionParams, TrapezoidParams, trapezoid_steering
+from vehdyn.kinematics import geometry as geo
+from vehdyn.kinematics.data import STEERING, TRAPEZOIDS, hardpoint_path, list_hardpoints
+
+CHAPTER = 1
+TITLE = "Suspension and steering kinematics (1.2-1.4, roll centre 4.2.3, Ackermann 4.1.2)"
+
+_DEG = 180.0 / np.pi
+
+
+def _definitions(rep: Any) -> None:
+    delta, gamma = np.radians(0.5), np.radians(-1.2)
+    e = rot_z(-delta) @ rot_x(-gamma) @ jnp.array([0.0, 1.0, 0.0])
+    rep.add(
+        "toe of a wheel turned toe-in by 0.5 deg (left)",
+        computed=float(geo.toe_angle(e)) * _DEG,
+        unit="deg",
+        source="Eq. (1.2)",
+        reference=0.5,
+    )
+    rep.add(
+        "camber of a wheel tilted by -1.2 deg (left)",
+        computed=float(geo.camber_angle(e)) * _DEG,
+        unit="deg",
+        source="Eq. (1.4)",
+        reference=-1.2,
+    )
+    nu, sigma = np.radians(3.0), np.radians(12.0)
+    e_s = jnp.array([-np.tan(nu), -np.tan(sigma), 1.0])
+    e_s = e_s / jnp.linalg.norm(e_s)
+    rep.add(
+        "caster of a constructed kingpin",
+        computed=float(geo.caster_angle(e_s)) * _DEG,
+        unit="deg",
+        source="Eq. (1.5)",
+        reference=3.0,
+    )
+    rep.add(
+        "kingpin inclination of a constructed kingpin",
+        computed=float(geo.kingpin_inclination(e_s)) * _DEG,
+        unit="deg",
+        source="Eq. (1.5)",
+        reference=12.0,
+    )
+
+
+def reproduce(rep: Any) -> None:
+    """Definitions check, then every built-in axle (tables, figures, key numbers)."""
+    _definitions(rep)
+    rows = []
+    for name in list_hardpoints():
+        hp = load_hardpoints(name)
+        steering = None
+        if name in STEERING:
+            steering = load_params(RackPinionParams, hardpoint_path(STEERING[name]))
+        out = analyse_axle(hp, name, path=rep.path, save_figure=rep.save_figure, steering=steering)
+        rep.add(
+            f"{name}: max closure residual over ±80 mm",
+            computed=out["max_residual"],
+            unit="m",
+            source="loop closure (issue 8: < 1e-10 m)",
+        )
+        rep.add(
+            f"{name}: camber gain at design",
+            computed=out["camber_gain"] * _DEG / 1e3,
+            unit="deg/mm",
+            source="Eq. (1.4), section 4.2.2",
+        )
+        rep.add(
+            f"{name}: roll-centre height at design",
+            computed=out["roll_center_z"],
+            unit="m",
+            source="section 4.2.3",
+        )
+        if "caster" in out:
+            rep.add(
+                f"{name}: caster / kingpin inclination at design",
+                computed=f"{out['caster'] * _DEG:.3f} / {out['kingpin'] * _DEG:.3f}",
+                unit="deg",
+                source="Eq. (1.5)",
+            )
+            rep.add(
+                f"{name}: disturbing-force lever d, n_K, r_S",
+                computed=f"{out['lever_d']:.4f}, {out['n_K']:.4f}, {out['r_S']:.4f}",
+                unit="m",
+                source="Fig. 1.15",
+            )
+        if "steering_ratio" in out:
+            rep.add(
+                f"{name}: overall steering ratio at centre",
+                computed=out["steering_ratio"],
+                unit="-",
+                source="section 1.3.2",
+            )
+            rep.add(
+                f"{name}: Ackermann deviation at full lock",
+                computed=out["ackermann_deviation_at_lock"] * _DEG,
+                unit="deg",
+                source="Eq. (4.4)",
+            )
+        rows.append(
+            [
+                name,
+                type(hp).__name__,
+                out["toe_gain"] * _DEG / 1e3,
+                out["camber_gain"] * _DEG / 1e3,
+                1e3 * out["track_gain"],
+                1e3 * out["roll_center_z"],
+                out.get("spring_ratio", "-"),
+            ]
+        )
+    rep.save_table(
+        "kinematics_summary",
+        [
+            "axle",
+            "type",
+            "toe gain [deg/mm]",
+            "camber gain [deg/mm]",
+            "track gain [mm/m]",
+            "roll centre [mm]",
+            "spring ratio [-]",
+        ],
+        rows,
+        title="Built-in axles at the design position (left corner, wheel travel derivatives)",
+    )
+    from vehdyn.plot.kinematics import plot_steering
+
+    for name in TRAPEZOIDS:
+        p = load_params(TrapezoidParams, hardpoint_path(name))
+        res = trapezoid_steering(p, np.radians(50.0))
+        rep.save_figure(plot_steering({name: res}, title=f"{name}: drag-link steering"), name)
+        rep.add(
+            f"{name}: Ackermann deviation at 40 deg inner angle",
+            computed=float(
+                np.interp(
+                    np.radians(40.0),
+                    res.delta_inner[res.delta_inner > 0],
+                    res.ackermann_deviation[res.delta_inner > 0],
+                )
+            )
+            * _DEG,
+            unit="deg",
+            source="Eq. (4.4), Fig. 1.6",
+        )
