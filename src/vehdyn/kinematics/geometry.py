@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 from jax import Array
+from jax.typing import ArrayLike
 
 __all__ = [
     "ackermann_deviation",
@@ -36,7 +37,7 @@ def unit(v: Array) -> Array:
     return v / jnp.linalg.norm(v)
 
 
-def toe_angle(e_yR: Array, side: float = 1.0) -> Array:
+def toe_angle(e_yR: Array, side: Array | float = 1.0) -> Array:
     """Toe angle δ [rad] from the wheel rotation axis, Eqs. (1.1), (1.2).
 
     ``tan δ = e_yR^(1) / e_yR^(2)`` for the left wheel (evaluated with ``arctan2``); positive
@@ -45,7 +46,7 @@ def toe_angle(e_yR: Array, side: float = 1.0) -> Array:
     return side * jnp.arctan2(e_yR[0], e_yR[1])
 
 
-def camber_angle(e_yR: Array, side: float = 1.0, e_n: Array | None = None) -> Array:
+def camber_angle(e_yR: Array, side: Array | float = 1.0, e_n: Array | None = None) -> Array:
     """Camber angle γ [rad], Eq. (1.4) ``sin γ = -e_yR^(3)`` (left wheel).
 
     With a track normal ``e_n`` the real camber angle of Eq. (1.3), ``sin γ = -e_n^T e_yR``, is
@@ -65,7 +66,7 @@ def caster_angle(e_S: Array) -> Array:
     return jnp.arctan2(-e_S[0], e_S[2])
 
 
-def kingpin_inclination(e_S: Array, side: float = 1.0) -> Array:
+def kingpin_inclination(e_S: Array, side: Array | float = 1.0) -> Array:
     """Kingpin inclination σ [rad], Eq. (1.5) ``tan σ = -e_S^(2)/e_S^(3)`` (left wheel).
 
     Positive σ: the top of the kingpin leans towards the vehicle centre plane.
@@ -102,8 +103,8 @@ def steering_offsets(
     wheel_centre: Array,
     e_yR: Array,
     radius: Array,
-    side: float = 1.0,
-    track_height: Array = 0.0,
+    side: Array | float = 1.0,
+    track_height: Array | float = 0.0,
 ) -> dict[str, Array]:
     """Disturbing-force lever d, kinematic kingpin offset n_K and caster offset r_S (Fig. 1.15).
 
@@ -190,17 +191,18 @@ def roll_center_height(p_y: Array, p_z: Array, dp_y: Array, dp_z: Array) -> Arra
     return p_z + p_y * dp_y / dp_z
 
 
-def ackermann_outer_angle(delta_inner: Array, wheelbase: Array, track: Array) -> Array:
+def ackermann_outer_angle(delta_inner: ArrayLike, wheelbase: ArrayLike, track: ArrayLike) -> Array:
     """Ackermann angle of the outer wheel, Eq. (4.4): ``tan δ1 = tan δ2 / (1 + b/a tan δ2)``.
 
     ``delta_inner`` is δ2 (inner wheel) [rad]; odd in δ2 (turns either way).
     """
-    t2 = jnp.tan(jnp.abs(delta_inner))
-    return jnp.sign(delta_inner) * jnp.arctan(t2 / (1.0 + track / wheelbase * t2))
+    d2 = jnp.asarray(delta_inner)
+    t2 = jnp.tan(jnp.abs(d2))
+    return jnp.sign(d2) * jnp.arctan(t2 / (1.0 + jnp.asarray(track) / jnp.asarray(wheelbase) * t2))
 
 
 def ackermann_deviation(
-    delta_outer: Array, delta_inner: Array, wheelbase: Array, track: Array
+    delta_outer: ArrayLike, delta_inner: ArrayLike, wheelbase: ArrayLike, track: ArrayLike
 ) -> Array:
     """Ackermann deviation Δδ1 = δ1^a − δ1^A [rad] (section 4.1.2) of the outer wheel."""
-    return delta_outer - ackermann_outer_angle(delta_inner, wheelbase, track)
+    return jnp.asarray(delta_outer) - ackermann_outer_angle(delta_inner, wheelbase, track)

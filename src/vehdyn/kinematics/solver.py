@@ -26,6 +26,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 from jax import Array
+from jax.typing import ArrayLike
 
 from vehdyn.core.errors import ParameterError, SimulationError
 from vehdyn.core.frames import rotation_from_vector, unskew
@@ -91,15 +92,17 @@ class Mechanism:
     steered: bool = False
 
 
-def carrier_point(q: Array, c0: Array, x0: Array) -> Array:
+def carrier_point(q: ArrayLike, c0: ArrayLike, x0: ArrayLike) -> Array:
     """Position of the carrier point designed at ``x0`` for the pose ``q`` [m]."""
+    q, c0, x0 = jnp.asarray(q), jnp.asarray(c0), jnp.asarray(x0)
     return c0 + q[:3] + rotation_from_vector(q[3:]) @ (x0 - c0)
 
 
-def carrier_points(q: Array, c0: Array, *x0: Array) -> list[Array]:
+def carrier_points(q: ArrayLike, c0: ArrayLike, *x0: ArrayLike) -> list[Array]:
     """:func:`carrier_point` for several points (one rotation matrix)."""
+    q, c0 = jnp.asarray(q), jnp.asarray(c0)
     rot = rotation_from_vector(q[3:])
-    return [c0 + q[:3] + rot @ (x - c0) for x in x0]
+    return [c0 + q[:3] + rot @ (jnp.asarray(x) - c0) for x in x0]
 
 
 def twist(q: Array, dq: Array) -> tuple[Array, Array]:

@@ -22,8 +22,9 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 from jax import Array
+from jax.typing import ArrayLike
 
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.kinematics.geometry import ackermann_outer_angle
 from vehdyn.kinematics.solver import newton
 from vehdyn.kinematics.suspensions import mirror
@@ -40,7 +41,7 @@ __all__ = [
 
 
 @parameters
-class RackPinionParams:
+class RackPinionParams(ParamsBase):
     """Rack-and-pinion steering box and the vehicle data needed for the Ackermann reference."""
 
     rack_gain: float = param("m/rad", "rack travel per steering-wheel angle (pinion radius)", gt=0)
@@ -125,7 +126,7 @@ def rack_and_pinion(hp_left: Any, p: RackPinionParams, *, n: int = 41) -> Steeri
 
 
 @parameters
-class TrapezoidParams:
+class TrapezoidParams(ParamsBase):
     """Planar steering trapezoid of a solid axle (kingpins, steering arms, track rod)."""
 
     kingpin_track: float = param("m", "distance of the two kingpins", gt=0)
@@ -144,14 +145,14 @@ class TrapezoidParams:
             self._fail("arm_length", "arms shorter than half the kingpin track / sin(arm_angle)")
 
 
-def _arm_ends(p: TrapezoidParams, d1: Array, d2: Array) -> tuple[Array, Array]:
+def _arm_ends(p: TrapezoidParams, d1: ArrayLike, d2: ArrayLike) -> tuple[Array, Array]:
     k, arm, lam = p.kingpin_track, p.arm_length, p.arm_angle
     a1 = jnp.array([-arm * jnp.cos(lam + d1), 0.5 * k - arm * jnp.sin(lam + d1)])
     a2 = jnp.array([-arm * jnp.cos(lam - d2), -0.5 * k + arm * jnp.sin(lam - d2)])
     return a1, a2
 
 
-def trapezoid_angle(p: TrapezoidParams, delta_left: Array) -> Array:
+def trapezoid_angle(p: TrapezoidParams, delta_left: ArrayLike) -> Array:
     """Right-wheel angle δ_right [rad] for the left-wheel angle ``delta_left`` (track-rod closure).
 
     Arms point rearwards, inclined inwards by ``arm_angle``; the track-rod length is the design

@@ -37,7 +37,7 @@ import numpy as np
 from jax import Array
 
 from vehdyn.core.frames import rotation_from_vector
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.kinematics.geometry import screw_axis, unit
 from vehdyn.kinematics.solver import Mechanism, carrier_point, carrier_points
 
@@ -146,7 +146,7 @@ def _arm_point(front: Array, rear: Array, joint: Array, joint0: Array, x0: Array
 
 
 @parameters
-class DoubleWishboneHardpoints:
+class DoubleWishboneHardpoints(ParamsBase):
     """Double-wishbone corner (Fig. 1.12), left side, design position [m]."""
 
     lower_front: Array = _pt("lower A-arm front inner pivot (body)")
@@ -237,7 +237,7 @@ DOUBLE_WISHBONE = Mechanism(
 
 
 @parameters
-class McPhersonHardpoints:
+class McPhersonHardpoints(ParamsBase):
     """McPherson corner (Fig. 1.13), left side, design position [m]."""
 
     lower_front: Array = _pt("lower A-arm front inner pivot (body)")
@@ -334,7 +334,7 @@ _ML_LINKS = ("upper_front", "upper_rear", "lower_front", "lower_rear", "toe")
 
 
 @parameters
-class MultiLinkHardpoints:
+class MultiLinkHardpoints(ParamsBase):
     """Five-link corner (Fig. 1.13), left side, design position [m].
 
     Each link ``<name>_inner`` (body) -- ``<name>_outer`` (carrier) is a rigid rod with ball
@@ -414,7 +414,7 @@ ARM_KINDS = ("semi_trailing_arm", "trailing_arm", "swing_axle", "single_wishbone
 
 
 @parameters
-class ArmHardpoints:
+class ArmHardpoints(ParamsBase):
     """Wheel carrier rigid on an arm that turns about a body-fixed axis, left side [m].
 
     ``kind`` names the layout: ``semi_trailing_arm`` (axis inclined in plan view),
@@ -497,7 +497,7 @@ TWIST_MODES = ("roll", "parallel")
 
 
 @parameters
-class TwistBeamHardpoints:
+class TwistBeamHardpoints(ParamsBase):
     """Twist-beam axle, left half, as a documented rigid-body approximation [m].
 
     The trailing arms are rigid and the cross beam twists about its shear centre.  For parallel
@@ -559,7 +559,7 @@ TWIST_BEAM = Mechanism(
 
 
 @parameters
-class SolidAxleHardpoints:
+class SolidAxleHardpoints(ParamsBase):
     """Solid axle guided by four ball-jointed links, design position [m] (Fig. 1.2).
 
     ``link_body[i]`` -- ``link_axle[i]`` are the four links (e.g. two lower trailing links and

@@ -30,9 +30,10 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 from jax import Array
+from jax.typing import ArrayLike
 
 from vehdyn.core.errors import ConfigError, ParameterError
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 
 __all__ = [
     "FORMAT",
@@ -48,13 +49,15 @@ FORMAT = "vehdyn-kinematics/1"
 
 
 @parameters
-class KinematicTable:
+class KinematicTable(ParamsBase):
     """Channels tabulated with their derivatives on a uniform grid ``x0 + k dx``."""
 
     x0: float = param("m", "first grid value of the swept variable")
     dx: float = param("m", "grid spacing", gt=0)
-    values: Array = param("-", "channel values, shape (n_channels, n_points), SI units per channel")
-    slopes: Array = param("-", "d(value)/dx, shape (n_channels, n_points)")
+    values: ArrayLike = param(
+        "-", "channel values, shape (n_channels, n_points), SI units per channel"
+    )
+    slopes: ArrayLike = param("-", "d(value)/dx, shape (n_channels, n_points)")
     channels: str = param("", "comma-separated channel names", static=True)
     units: str = param("", "comma-separated channel units", static=True)
     variable: str = param("", "swept variable: travel | rack", static=True)
@@ -96,7 +99,7 @@ class KinematicTable:
         return float(self.x0) + float(self.dx) * np.arange(n)
 
 
-def lookup(table: KinematicTable, x: Array) -> Array:
+def lookup(table: KinematicTable, x: ArrayLike) -> Array:
     """All channels at ``x`` [m] -> (n_channels,): cubic Hermite, linear beyond the grid.
 
     Pure JAX: jittable, vmappable (e.g. over corners with stacked tables) and differentiable in
@@ -125,7 +128,7 @@ def lookup(table: KinematicTable, x: Array) -> Array:
     return y + dydx * (x - xc)
 
 
-def lookup_channel(table: KinematicTable, name: str, x: Array) -> Array:
+def lookup_channel(table: KinematicTable, name: str, x: ArrayLike) -> Array:
     """One channel at ``x`` (the channel index is resolved at trace time)."""
     return lookup(table, x)[table.index(name)]
 

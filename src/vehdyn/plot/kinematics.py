@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.kinematics.solver import carrier_points
@@ -133,8 +134,8 @@ def linkage_segments(hp: Any, q: Any) -> list[tuple[str, np.ndarray, np.ndarray]
             segs.append(("axle", pts[i], np.array([pts[i][0], 0.0, pts[i][2]])))
         segs.append(("axle", pts[4], pts[5]))
     if mech.spring is not None:
-        a, b = mech.spring(q, hp)
-        segs.append(("spring", np.asarray(a), np.asarray(b)))
+        top, low = mech.spring(jnp.asarray(q), hp)
+        segs.append(("spring", np.asarray(top), np.asarray(low)))
     return segs
 
 
@@ -157,10 +158,10 @@ def plot_wireframe(hp: Any, poses: dict[str, Any], *, title: str = "") -> Any:
         q = np.asarray(q, dtype=float)
         c0 = np.asarray(mech.reference(hp))
         (wc,) = [np.asarray(p) for p in carrier_points(q, c0, m0)]
-        e = np.asarray(rotation_from_vector(q[3:])) @ np.asarray(
+        e = np.asarray(rotation_from_vector(jnp.asarray(q[3:]))) @ np.asarray(
             design_axis(hp.toe0, hp.camber0, side)
         )
-        u = np.cross(e, [0.0, 0.0, 1.0])
+        u = np.cross(np.asarray(e), [0.0, 0.0, 1.0])
         u /= np.linalg.norm(u)
         v = np.cross(u, e)
         t = np.linspace(0, 2 * np.pi, 60)
