@@ -282,3 +282,21 @@ def test_bad_hardpoint_values() -> None:
             _arm("trailing_arm", [0.4, 0.2, 0.35], [0.4, 0.6, 0.35], [0.0, 0.75, 0.3]),
             [-0.01, 0.01],
         )
+
+
+def test_leaf_spring_approximation_and_link_names() -> None:
+    """Leaf-spring axle as equivalent links: the seat moves on the 3/4-length swing arc, and a
+    solid axle's closure failure names the user's link."""
+    res = builtin_sweep("truck_front_leaf_spring")
+    hp = builtin("truck_front_leaf_spring")
+    piv, seat = np.asarray(hp.link_body)[0], np.asarray(hp.link_axle)[0]
+    radius = np.linalg.norm(piv - seat)
+    # no wind-up: the axle translates (plus the small lateral shift dy from the 1-m lateral
+    # link), so the wheel centre follows the seat on the sphere about the equivalent pivot
+    dy = res["wc_y"] - float(hp.wheel_center[1])
+    exp_x = piv[0] - np.sqrt(
+        radius**2 - (piv[1] - seat[1] - dy) ** 2 - (piv[2] - (seat[2] + TRAVEL)) ** 2
+    )
+    np.testing.assert_allclose(res["wc_x"], exp_x, atol=1e-12)
+    with pytest.raises(KinematicsError, match=r"constraint 'leaf_(left|right|wind_up)'"):
+        sweep_travel(hp, np.linspace(0.0, 0.7, TRAVEL.size))

@@ -19,6 +19,7 @@ BUILTIN_AXLES = {
     "compact": ("compact_front_mcpherson", "compact_rear_twist_beam"),
     "sedan": (None, "sedan_rear_semi_trailing_arm"),
     "coach": (None, "coach_rear_solid_axle"),
+    "truck": ("truck_front_leaf_spring", None),
 }
 """Vehicle -> (front, rear) hardpoint file names (``None``: not provided)."""
 

@@ -273,6 +273,9 @@ def _run(mech: Mechanism | None, hp: Any, grid: Any, var: str, fixed: float) -> 
     else:
         base, step = jnp.array([fixed, 0.0]), jnp.array([0.0, 1.0])
     q, c, r, jac0 = _sweep(mech, hp, jnp.asarray(g), jnp.asarray(i0), base, step)
+    if hasattr(hp, "link_names"):  # solid axles: the user's link names in messages
+        names4 = tuple(n.strip() for n in hp.link_names.split(","))
+        mech = dataclasses.replace(mech, constraint_names=names4 + tuple(mech.constraint_names[4:]))
     check_design(mech, hp, np.asarray(jac0))
     r = np.asarray(r)
     trav = g if var == "travel" else np.full_like(g, fixed)
