@@ -2,12 +2,21 @@
 
 from __future__ import annotations
 
+import jax
 import numpy as np
 import pytest
 
 from tests.kinematics.conftest import TRAVEL, builtin
-from vehdyn.kinematics import RackPinionParams, TrapezoidParams, rack_and_pinion, trapezoid_steering
+from vehdyn.kinematics import (
+    LeverArmParams,
+    RackPinionParams,
+    TrapezoidParams,
+    lever_arm_steering,
+    rack_and_pinion,
+    trapezoid_steering,
+)
 from vehdyn.kinematics.geometry import ackermann_outer_angle
+from vehdyn.kinematics.steering import lever_arm_angles
 
 
 @pytest.fixture(scope="module")
@@ -86,3 +95,35 @@ def test_trapezoid_validation() -> None:
             track=1.9,
             steering_ratio=20.0,
         )
+
+
+def _lever() -> LeverArmParams:
+    return LeverArmParams(
+        kingpin_track=1.8,
+        arm_length=0.25,
+        arm_angle=np.arctan(0.9 / 4.5),
+        lever_x=-0.25,
+        lever_y=0.45,
+        lever_length=0.25,
+        lever_angle=0.0,
+        steering_ratio=20.0,
+        wheelbase=4.5,
+        track=1.8,
+    )
+
+
+def test_lever_arm_steering_symmetry_and_transmission() -> None:
+    """Mirror symmetry, and the small-angle transmission of the drag-link four-bar:
+    c·(dA/dδ) dδ = c·(dG/dδ_G) dδ_G with c the drag-link vector (virtual power of the link)."""
+    p = _lever()
+    res = lever_arm_steering(p, np.radians(40.0), n=TRAVEL.size)
+    np.testing.assert_allclose(res.delta_right, -res.delta_left[::-1], atol=1e-12)
+    k, arm, lam = 1.8, 0.25, float(p.arm_angle)
+    a = np.array([-arm * np.cos(lam), 0.5 * k - arm * np.sin(lam)])
+    g = np.array([-0.25 - 0.25, 0.45])
+    c = a - g
+    da = np.array([arm * np.sin(lam), -arm * np.cos(lam)])  # d(arm end)/dδ, left side
+    dg = np.array([0.0, -0.25])  # d(lever end)/dδ_G
+    expected = np.dot(c, dg) / np.dot(c, da)
+    got = float(jax.jit(jax.jacfwd(lambda d: lever_arm_angles(p, d)[0]))(0.0))
+    assert got == pytest.approx(expected, rel=1e-10)

@@ -14,9 +14,11 @@ See ``docs/kinematics.md``.
 
 from vehdyn.kinematics.solver import KinematicsError, solve_pose
 from vehdyn.kinematics.steering import (
+    LeverArmParams,
     RackPinionParams,
     SteeringResult,
     TrapezoidParams,
+    lever_arm_steering,
     rack_and_pinion,
     trapezoid_steering,
 )
@@ -45,6 +47,7 @@ __all__ = [
     "DoubleWishboneHardpoints",
     "KinematicTable",
     "KinematicsError",
+    "LeverArmParams",
     "McPhersonHardpoints",
     "MultiLinkHardpoints",
     "RackPinionParams",
@@ -54,6 +57,7 @@ __all__ = [
     "TrapezoidParams",
     "TwistBeamHardpoints",
     "corner_channels",
+    "lever_arm_steering",
     "load_table",
     "lookup",
     "lookup_channel",

@@ -12,7 +12,14 @@ from pathlib import Path
 
 from vehdyn.core.errors import ConfigError
 
-__all__ = ["BUILTIN_AXLES", "STEERING", "TRAPEZOIDS", "hardpoint_path", "list_hardpoints"]
+__all__ = [
+    "BUILTIN_AXLES",
+    "LEVER_ARMS",
+    "STEERING",
+    "TRAPEZOIDS",
+    "hardpoint_path",
+    "list_hardpoints",
+]
 
 BUILTIN_AXLES = {
     "midsize": ("midsize_front_double_wishbone", "midsize_rear_multi_link"),
@@ -32,6 +39,9 @@ STEERING = {
 TRAPEZOIDS = ("coach_front_trapezoid",)
 """Steering trapezoids (``TrapezoidParams``) of solid front axles."""
 
+LEVER_ARMS = ("truck_lever_arm_steering",)
+"""Lever-arm steering systems (``LeverArmParams``)."""
+
 HARDPOINT_TYPES = (
     "DoubleWishboneHardpoints",
     "McPhersonHardpoints",
@@ -48,7 +58,7 @@ def _root() -> Path:
 
 def list_hardpoints() -> list[str]:
     """Names of the built-in hardpoint files (suspension geometry, not steering boxes)."""
-    steer = set(STEERING.values()) | set(TRAPEZOIDS)
+    steer = set(STEERING.values()) | set(TRAPEZOIDS) | set(LEVER_ARMS)
     return sorted(p.stem for p in _root().glob("*.yaml") if p.stem not in steer)
 
 

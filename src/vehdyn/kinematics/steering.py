@@ -7,6 +7,10 @@
 * Steering trapezoid / drag link of a solid axle (1.3.4): the track rod transmits the rotation
   of the left wheel to the right wheel, δ2 = δ2(δ1) (:func:`trapezoid_steering`; planar model
   in the plane normal to the kingpins, kingpin inclination and caster neglected).
+* Lever-arm steering (1.3.3): the steering box turns the steer levers by δ_G = δ_L / i_G (a
+  pitman arm and an idler arm of equal length, coupled so that both turn by δ_G); a drag link
+  from each lever to the wheel's steering arm gives δ1(δ_G), δ2(δ_G)
+  (:func:`lever_arm_steering`; planar, like the trapezoid).
 
 Steering angles are positive to the left (counter-clockwise seen from above).  In a left turn
 the left wheel is the inner wheel: δ2 of Eq. (4.2) is the inner, δ1 of Eq. (4.3) the outer
@@ -31,9 +35,12 @@ from vehdyn.kinematics.suspensions import mirror
 from vehdyn.kinematics.sweep import SweepResult, sweep_rack
 
 __all__ = [
+    "LeverArmParams",
     "RackPinionParams",
     "SteeringResult",
     "TrapezoidParams",
+    "lever_arm_angles",
+    "lever_arm_steering",
     "rack_and_pinion",
     "trapezoid_angle",
     "trapezoid_steering",
@@ -185,6 +192,80 @@ def trapezoid_steering(p: TrapezoidParams, max_left: float, *, n: int = 41) -> S
         float(p.steering_ratio) * d1,
         np.zeros_like(d1),
         d1,
+        dr,
+        ratio,
+        float(p.track),
+        float(p.wheelbase),
+    )
+
+
+@parameters
+class LeverArmParams(ParamsBase):
+    """Planar lever-arm steering (Fig. 1.5): steer levers, drag links, steering arms; left side
+    given, the right side is its mirror image."""
+
+    kingpin_track: float = param("m", "distance of the two kingpins", gt=0)
+    arm_length: float = param("m", "steering-arm length (kingpin to drag-link joint)", gt=0)
+    arm_angle: float = param(
+        "rad", "inward inclination of the (rearward) steering arms from the x axis", gt=-0.8, lt=0.8
+    )
+    lever_x: float = param("m", "x of the left steer-lever pivot (kingpin at x = 0)")
+    lever_y: float = param("m", "y of the left steer-lever pivot", gt=0)
+    lever_length: float = param("m", "steer-lever length", gt=0)
+    lever_angle: float = param(
+        "rad", "design direction of the levers from the -x axis, inwards positive"
+    )
+    steering_ratio: float = param("-", "steering-box ratio δ_L / δ_G", gt=0)
+    wheelbase: float = param("m", "wheelbase a of Eq. (4.2)", gt=0)
+    track: float = param("m", "track width b of Eq. (4.3)", gt=0)
+
+
+def _lever_side(p: LeverArmParams, delta_g: ArrayLike, delta: ArrayLike, side: float) -> Array:
+    """Drag-link vector of one side (side = +1 left, -1 right) for lever and wheel angles."""
+    k, arm, lam = p.kingpin_track, p.arm_length, p.arm_angle
+    d, dg = jnp.asarray(delta), jnp.asarray(delta_g)
+    # rearward arms inclined inwards; a rotation by +δ (counter-clockwise) on either side
+    a = jnp.array(
+        [-arm * jnp.cos(lam + side * d), side * (0.5 * k - arm * jnp.sin(lam + side * d))]
+    )
+    r, mu = p.lever_length, p.lever_angle
+    g = jnp.array(
+        [p.lever_x - r * jnp.cos(mu + side * dg), side * (p.lever_y - r * jnp.sin(mu + side * dg))]
+    )
+    return a - g
+
+
+def lever_arm_angles(p: LeverArmParams, delta_g: ArrayLike) -> Array:
+    """Wheel angles (δ_left, δ_right) [rad] for the steer-lever angle δ_G (drag-link closure)."""
+    out = []
+    for side in (1.0, -1.0):
+        length = jnp.linalg.norm(_lever_side(p, 0.0, 0.0, side))
+
+        def f(d: Array, side: float = side, length: Array = length) -> Array:
+            return jnp.atleast_1d(jnp.linalg.norm(_lever_side(p, delta_g, d[0], side)) - length)
+
+        def tangent_solve(g: Any, y: Array) -> Array:
+            return jnp.linalg.solve(jax.jacobian(g)(y), y)
+
+        d0 = jnp.atleast_1d(jnp.asarray(delta_g, dtype=float))
+        sol = jax.lax.custom_root(
+            f, d0, lambda fun, x0: newton(fun, x0, max_step=0.2), tangent_solve
+        )
+        out.append(sol[0])
+    return jnp.stack(out)
+
+
+def lever_arm_steering(p: LeverArmParams, max_lever: float, *, n: int = 41) -> SteeringResult:
+    """Steering characteristics of lever-arm steering for δ_G in ±``max_lever`` [rad]."""
+    dg = np.linspace(-max_lever, max_lever, int(n))
+    ang = np.asarray(jax.jit(jax.vmap(lambda d: lever_arm_angles(p, d)))(jnp.asarray(dg)))
+    dl, dr = ang[:, 0], ang[:, 1]
+    mean = 0.5 * (dl + dr)
+    ratio = float(p.steering_ratio) * np.gradient(dg, mean)
+    return _finish(
+        float(p.steering_ratio) * dg,
+        np.zeros_like(dg),
+        dl,
         dr,
         ratio,
         float(p.track),

@@ -17,9 +17,21 @@ import numpy as np
 from vehdyn.cli.commands.kinematics import analyse_axle, load_hardpoints
 from vehdyn.core.frames import rot_x, rot_z
 from vehdyn.io.config import load_params
-from vehdyn.kinematics import RackPinionParams, TrapezoidParams, trapezoid_steering
+from vehdyn.kinematics import (
+    LeverArmParams,
+    RackPinionParams,
+    TrapezoidParams,
+    lever_arm_steering,
+    trapezoid_steering,
+)
 from vehdyn.kinematics import geometry as geo
-from vehdyn.kinematics.data import STEERING, TRAPEZOIDS, hardpoint_path, list_hardpoints
+from vehdyn.kinematics.data import (
+    LEVER_ARMS,
+    STEERING,
+    TRAPEZOIDS,
+    hardpoint_path,
+    list_hardpoints,
+)
 
 CHAPTER = 1
 TITLE = "Suspension and steering kinematics (1.2-1.4, roll centre 4.2.3, Ackermann 4.1.2)"
@@ -160,4 +172,15 @@ def reproduce(rep: Any) -> None:
             * _DEG,
             unit="deg",
             source="Eq. (4.4), Fig. 1.6",
+        )
+
+    for name in LEVER_ARMS:
+        lp = load_params(LeverArmParams, hardpoint_path(name))
+        lres = lever_arm_steering(lp, np.radians(45.0))
+        rep.save_figure(plot_steering({name: lres}, title=f"{name}: lever-arm steering"), name)
+        rep.add(
+            f"{name}: overall steering ratio at centre",
+            computed=float(lres.ratio[len(lres.ratio) // 2]),
+            unit="-",
+            source="section 1.3.3",
         )
