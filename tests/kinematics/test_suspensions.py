@@ -300,3 +300,19 @@ def test_leaf_spring_approximation_and_link_names() -> None:
     np.testing.assert_allclose(res["wc_x"], exp_x, atol=1e-12)
     with pytest.raises(KinematicsError, match=r"constraint 'leaf_(left|right|wind_up)'"):
         sweep_travel(hp, np.linspace(0.0, 0.7, TRAVEL.size))
+
+
+def test_twist_beam_modes() -> None:
+    """Parallel travel: both arms turn about the bushing line (along y for symmetric bushings),
+    i.e. a trailing arm -- toe and camber stay constant (exactly for zero static angles: with a
+    static camber γ0 the pitch rotation φ of the arm tilts the spin axis by O(φ γ0)); opposite
+    travel (roll) turns the arm about bushing - shear centre, which changes the camber."""
+    hp = builtin("compact_rear_twist_beam")
+    par = sweep_travel(hp.replace(mode="parallel", toe0=0.0, camber0=0.0), TRAVEL)
+    np.testing.assert_allclose(par["toe"], 0.0, atol=1e-13)
+    np.testing.assert_allclose(par["camber"], 0.0, atol=1e-13)
+    cambered = sweep_travel(hp.replace(mode="parallel"), TRAVEL)
+    phi = np.arcsin(TRAVEL / np.hypot(0.45, 0.03))  # arm pitch (bushing 0.45 m ahead, 30 mm up)
+    assert np.max(np.abs(cambered["toe"] - float(hp.toe0))) < 1.5 * np.max(np.abs(phi)) * 0.017
+    roll = builtin_sweep("compact_rear_twist_beam")
+    assert np.ptp(roll["camber"]) > 0.05  # about 3 deg over ±80 mm of opposite travel

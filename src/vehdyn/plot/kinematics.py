@@ -70,7 +70,7 @@ def plot_steering(results: dict[str, Any], *, title: str = "") -> Any:
     axes[0].set_xlabel("steering-wheel angle δ_L [deg]")
     axes[0].set_ylabel("wheel steering angle [deg]")
     axes[1].set_xlabel("inner wheel angle δ2 [deg]")
-    axes[1].set_ylabel("Ackermann deviation Δδ1 = δ1^a − δ1^A [deg] (4.4)")
+    axes[1].set_ylabel("Δδ1 = δ1^a − δ1^A [deg] (4.4)")
     for ax in axes:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
