@@ -8,8 +8,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.cli.commands.kinematics import analyse_axle, load_hardpoints
 from vehdyn.io.config import load_params
+from vehdyn.io.kinematics import analyse_axle, load_hardpoints
 from vehdyn.kinematics import RackPinionParams, load_table, lookup_channel
 from vehdyn.kinematics.data import hardpoint_path
 from vehdyn.plot.style import save

@@ -14,9 +14,9 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.cli.commands.kinematics import analyse_axle, load_hardpoints
 from vehdyn.core.frames import rot_x, rot_z
 from vehdyn.io.config import load_params
+from vehdyn.io.kinematics import analyse_axle, load_hardpoints
 from vehdyn.kinematics import (
     LeverArmParams,
     RackPinionParams,

@@ -13,26 +13,16 @@ The hardpoint file uses the parameter-file format (``type`` = one of the hardpoi
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any
-
-import numpy as np
 
 from vehdyn.core.errors import ConfigError
-from vehdyn.io.config import load_params, load_yaml
+from vehdyn.io.config import load_params
+from vehdyn.io.kinematics import analyse_axle, load_hardpoints, resolve_path
 from vehdyn.io.paths import prepare_output_dir
 from vehdyn.kinematics import (
     RackPinionParams,
-    mechanism_for,
-    mirror,
-    rack_and_pinion,
-    save_table,
-    sweep_travel,
-    table_from_sweep,
 )
-from vehdyn.kinematics.data import hardpoint_path, list_hardpoints
-from vehdyn.kinematics.suspensions import SUSPENSION_TYPES
+from vehdyn.kinematics.data import list_hardpoints
 
 NAME = "kinematics"
 HELP = "sweep a suspension (built-in name or hardpoint YAML): tables and plots into --out"
@@ -54,106 +44,6 @@ def configure(p: argparse.ArgumentParser) -> None:
     )
 
 
-def _resolve(name: str) -> Path:
-    p = Path(name)
-    if p.suffix in (".yaml", ".yml") or p.exists():
-        return p
-    return hardpoint_path(name)
-
-
-def load_hardpoints(name: str) -> Any:
-    """Hardpoint set from a built-in name or a YAML file (type from the file's ``type`` key)."""
-    path = _resolve(name)
-    raw = load_yaml(path)
-    typ = raw.get("type") if isinstance(raw, dict) else None
-    if typ not in SUSPENSION_TYPES:
-        raise ConfigError(f"{path}: type = {typ!r}, expected one of {', '.join(SUSPENSION_TYPES)}")
-    return load_params(SUSPENSION_TYPES[typ], path)
-
-
-def analyse_axle(
-    hp: Any,
-    name: str,
-    *,
-    path: Callable[[str], Path],
-    save_figure: Callable[[Any, str], Any],
-    travel: float = 0.08,
-    points: int = 101,
-    steering: RackPinionParams | None = None,
-    rack_points: int = 41,
-) -> dict[str, float]:
-    """Sweep one corner (and its steering), write tables and figures; return key numbers.
-
-    Files: ``<name>_travel.csv/.json`` (format ``vehdyn-kinematics/1``), ``<name>_travel.png``,
-    ``<name>_wireframe.png``, and with ``steering`` ``<name>_steering.csv`` and
-    ``<name>_steering.png``.  ``path(filename)`` and ``save_figure(fig, stem)`` place them.
-    """
-    from vehdyn.plot.kinematics import plot_steering, plot_travel, plot_wireframe
-
-    if points < 3 or points % 2 == 0:
-        raise ConfigError(f"--points = {points}: expected an odd number >= 3")
-    if not 0.0 < travel < 0.5:
-        raise ConfigError(f"--travel = {travel}: expected 0 < travel < 0.5 m")
-    grid = np.linspace(-travel, travel, points)
-    left = sweep_travel(hp, grid)
-    table = table_from_sweep(left)
-    save_table(table, path(f"{name}_travel.csv").with_suffix(""), source=name)
-    path(f"{name}_travel.json")
-    mech = mechanism_for(hp)
-    sweeps = {f"{name} (left)": left}
-    if mech.n_travel == 1:
-        sweeps[f"{name} (right, mirrored)"] = sweep_travel(mirror(hp), grid)
-    save_figure(plot_travel(sweeps, title=f"{name}: {mech.name}"), f"{name}_travel")
-    poses = {f"s = {1e3 * grid[k]:+.0f} mm": left.pose[k] for k in (0, points // 2, points - 1)}
-    save_figure(plot_wireframe(hp, poses, title=f"{name}: {mech.name}"), f"{name}_wireframe")
-    i0 = points // 2
-    out = {
-        "toe": float(left["toe"][i0]),
-        "camber": float(left["camber"][i0]),
-        "toe_gain": float(left.slopes["toe"][i0]),
-        "camber_gain": float(left.slopes["camber"][i0]),
-        "roll_center_z": float(left["roll_center_z"][i0]),
-        "track_gain": float(2.0 * np.sign(left["wc_y"][i0]) * left.slopes["cp_y"][i0]),
-        "tan_pitch_P": float(left["tan_pitch_P"][i0]),
-        "max_residual": float(np.abs(left.residual).max()),
-    }
-    if "spring_ratio" in left.values:
-        out["spring_ratio"] = float(left["spring_ratio"][i0])
-    if "caster" in left.values:
-        for k in ("caster", "kingpin", "lever_d", "n_K", "r_S"):
-            out[k] = float(left[k][i0])
-    if steering is not None:
-        if not mech.steered:
-            raise ConfigError(f"{name}: {mech.name} has no steering input (--steering)")
-        st = rack_and_pinion(hp, steering, n=rack_points)
-        rows = np.column_stack(
-            [
-                st.delta_L,
-                st.rack,
-                st.delta_left,
-                st.delta_right,
-                st.ackermann_outer,
-                st.ackermann_deviation,
-                st.ratio,
-            ]
-        )
-        header = "delta_L,rack,delta_left,delta_right,ackermann_outer,ackermann_deviation,ratio"
-        np.savetxt(
-            path(f"{name}_steering.csv"),
-            rows,
-            delimiter=",",
-            header=header + "  # rad, m, rad, rad, rad, rad, -",
-            comments="",
-            fmt="%.17g",
-        )
-        save_figure(plot_steering({name: st}, title=f"{name}: rack and pinion"), f"{name}_steering")
-        out["steering_ratio"] = float(st.ratio[rack_points // 2])
-        out["max_wheel_angle"] = float(np.max(np.abs(st.delta_inner)))
-        out["ackermann_deviation_at_lock"] = float(st.ackermann_deviation[-1])
-        out["track"] = st.track
-    return out
-
-
 def run(args: argparse.Namespace) -> int:
     from vehdyn.plot.style import save
 
@@ -166,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
     hp = load_hardpoints(args.hardpoints)
     steering = None
     if args.steering:
-        steering = load_params(RackPinionParams, _resolve(args.steering))
+        steering = load_params(RackPinionParams, resolve_path(args.steering))
     out = prepare_output_dir(args.out, overwrite=args.overwrite)
     name = Path(args.hardpoints).stem
     summary = analyse_axle(
