@@ -274,6 +274,39 @@ def _finish(result: SimResult, strict: bool) -> SimResult:
     return result
 
 
+def _run_fixed_step(
+    model: Model,
+    params: Any,
+    x0v: Any,
+    source: InputSource,
+    t_end: float,
+    dt: float,
+    method: str,
+    save_every: int,
+    t0: float,
+    stiff: tuple[str, ...] | None,
+    axes: tuple[int | None, int | None, int | None] | None,
+    strict: bool,
+) -> SimResult:
+    """Compiled run (vmapped over ``axes``), exact failure refinement, result wrapping."""
+    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), axes, stiff)
+    traj = run(params, x0v, source)
+    if not _is_traced(traj.x):
+        traj = _refine_failures(
+            model,
+            traj,
+            params,
+            source,
+            method=method,
+            dt=float(dt),
+            t0=float(t0),
+            save_every=save_every,
+            stiff_states=stiff,
+            axes=axes,
+        )
+    return _finish(_wrap(model, traj, dt, method, save_every), strict)
+
+
 def simulate(
     model: Model,
     params: Any,
@@ -330,22 +363,9 @@ def simulate(
             f"x0 has shape {x0v.shape}; for several initial states use simulate_batch(batch_x0=True)"
         )
     stiff = tuple(stiff_states) if stiff_states is not None else None
-    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), None, stiff)
-    traj = run(params, x0v, source)
-    if not _is_traced(traj.x):
-        traj = _refine_failures(
-            model,
-            traj,
-            params,
-            source,
-            method=method,
-            dt=float(dt),
-            t0=float(t0),
-            save_every=save_every,
-            stiff_states=stiff,
-            axes=None,
-        )
-    return _finish(_wrap(model, traj, dt, method, save_every), strict)
+    return _run_fixed_step(
+        model, params, x0v, source, t_end, dt, method, save_every, t0, stiff, None, strict
+    )
 
 
 def _state_vector(model: Model, x0: Any) -> Any:
@@ -417,22 +437,9 @@ def simulate_batch(
         raise SimulationError(f"simulate_batch: batch sizes differ: {sizes}")
     axes = (0 if batch_params else None, 0 if batch_x0 else None, 0 if batch_inputs else None)
     stiff = tuple(stiff_states) if stiff_states is not None else None
-    run = _compiled(model, float(t_end), float(dt), method, save_every, float(t0), axes, stiff)
-    traj = run(params, x0v, source)
-    if not _is_traced(traj.x):
-        traj = _refine_failures(
-            model,
-            traj,
-            params,
-            source,
-            method=method,
-            dt=float(dt),
-            t0=float(t0),
-            save_every=save_every,
-            stiff_states=stiff,
-            axes=axes,
-        )
-    return _finish(_wrap(model, traj, dt, method, save_every), strict)
+    return _run_fixed_step(
+        model, params, x0v, source, t_end, dt, method, save_every, t0, stiff, axes, strict
+    )
 
 
 def _reference(
