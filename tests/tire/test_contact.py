@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tests.tire.roads import InclinedPlane, Step
+from vehdyn.road.analytic import InclinedPlane, Step
 from vehdyn.road.base import FlatRoad
 from vehdyn.tire import (
     TMeasyParams,
@@ -42,7 +42,7 @@ def _geom(road, r_M, e_yR, e_xB, e_zB, p):
 def test_inclined_plane_is_analytic(
     car: TMeasyParams, tx: float, ty: float, H: float, gam: float, yaw: float
 ) -> None:
-    road = InclinedPlane(z0=0.1, tan_x=tx, tan_y=ty, mu=0.8)
+    road = InclinedPlane(z0=0.1, grade=tx, cross_slope=ty, mu=0.8)
     r_M = jnp.array([1.0, -2.0, 0.1 + tx * 1.0 - ty * 2.0 + H])  # H above the plane, vertically
     e_yR = _axis(gam, yaw)
     c = _geom(road, r_M, e_yR, EX, EZ, car)
@@ -69,7 +69,7 @@ def test_inclined_plane_is_analytic(
 def test_banked_road_upright_wheel(car: TMeasyParams) -> None:
     # bank z = y tan(th), wheel upright: camber -th, r_S = vertical height above the plane at y=0
     th = np.deg2rad(10.0)
-    road = InclinedPlane(z0=0.0, tan_x=0.0, tan_y=np.tan(th), mu=1.0)
+    road = InclinedPlane(z0=0.0, grade=0.0, cross_slope=np.tan(th), mu=1.0)
     c = _geom(road, jnp.array([0.0, 0.0, 0.3]), _axis(0.0), EX, EZ, car)
     np.testing.assert_allclose(c.gamma, -th, atol=1e-14)
     np.testing.assert_allclose(c.r_S, 0.3, rtol=1e-14)
@@ -80,7 +80,7 @@ def test_banked_road_upright_wheel(car: TMeasyParams) -> None:
 def test_step_gives_averaged_normal(car: TMeasyParams) -> None:
     # the front point is on top of a 2 cm step, left and right below it: tilted normal (2.23)
     h = 0.02
-    road = Step(x0=0.01, h=h)
+    road = Step(x0=0.01, step_height=h, edge=0.0, mu=1.0)
     c = _geom(road, jnp.array([0.0, 0.0, 0.3]), _axis(0.0), EX, EZ, car)
     LN2 = 0.5 * float(nominal_contact_length(car))
     n = np.array([-h, 0.0, LN2]) / np.hypot(h, LN2)
@@ -111,7 +111,7 @@ def test_deflection_rate_matches_geometry(
     car: TMeasyParams, tx: float, ty: float, gam: float, v: list[float], w: list[float]
 ) -> None:
     """Δṙ of Eq. (2.31) (sign as derived from (2.29), (2.30)) equals -d r_S/dt of the geometry."""
-    road = InclinedPlane(z0=0.0, tan_x=tx, tan_y=ty, mu=1.0)
+    road = InclinedPlane(z0=0.0, grade=tx, cross_slope=ty, mu=1.0)
     e0 = _axis(gam, 0.2)
     w_ = jnp.array(w)
     w_ = w_ - jnp.dot(w_, e0) * e0  # omega* has no component about e_yR
