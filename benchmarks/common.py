@@ -22,19 +22,26 @@ def block(tree: Any) -> Any:
 
 
 def best_time(fn: Callable[[], Any], *, repeat: int = 5, min_time: float = 0.2) -> float:
-    """Best-of-``repeat`` wall time [s] of ``fn()``, each timing looping to at least ``min_time``."""
-    times = []
+    """Fastest single call of ``fn()`` [s] over ``repeat`` rounds of at least ``min_time`` each.
+
+    The minimum over individual calls is the least disturbed estimate on a shared machine
+    (timeit's rationale); calls shorter than ~50 µs are looped and averaged to stay above the
+    timer resolution.
+    """
+    best = float("inf")
     for _ in range(repeat):
-        n = 0
-        t0 = time.perf_counter()
+        t_round = time.perf_counter()
         while True:
-            block(fn())
-            n += 1
-            el = time.perf_counter() - t0
-            if el >= min_time:
+            n, t0 = 0, time.perf_counter()
+            while True:
+                block(fn())
+                n += 1
+                if time.perf_counter() - t0 > 5e-5:
+                    break
+            best = min(best, (time.perf_counter() - t0) / n)
+            if time.perf_counter() - t_round >= min_time:
                 break
-        times.append(el / n)
-    return min(times)
+    return best
 
 
 def compile_time(fn: Callable[[], Any]) -> float:
