@@ -48,9 +48,9 @@ Two ways to obtain the kinematics of a body:
 All functions are pure JAX (jittable, vmappable, differentiable).  Shape and naming checks run at
 trace time (shapes are static); value checks (positive mass, positive semi-definite inertia) run
 when the values are concrete, i.e. outside ``jax.jit``: call :func:`check_system` once when a
-model is set up.  :func:`solve_spd` is an unrolled Cholesky solve for the small, symmetric
-positive-definite mass matrices of vehicle models (much faster than a LAPACK call inside a
-``lax.scan`` on CPU).
+model is set up.  :func:`solve_small` solves ``M zdot = Q`` (explicit inverse, hoisted out of the
+time loop when ``M`` is constant); :func:`solve_spd` is an unrolled Cholesky solve (no LAPACK
+call, fully differentiable, for batched or state-dependent small systems).
 """
 
 from __future__ import annotations
@@ -74,6 +74,7 @@ __all__ = [
     "check_system",
     "generalized_accelerations",
     "kinetic_energy",
+    "solve_small",
     "solve_spd",
 ]
 
@@ -305,17 +306,39 @@ def assemble(bodies: Sequence[RigidBody]) -> tuple[Any, Any]:
     ``Q`` includes the velocity-dependent terms ``-J^T m a^R`` and
     ``-Omega^T (Theta alpha^R + omega x Theta omega)``, so that ``M dz/dt = Q`` (Eq. (3.47)) is
     exact for large rotations.
+
+    The sums run over stacked arrays with broadcasting and reductions (no small matrix products),
+    which XLA fuses into a few kernels; terms that do not depend on the state (the mass matrix of
+    constant partial velocities) are then hoisted out of a simulation's time loop by the compiler.
     """
-    n = _check_same_n(bodies)
-    M = jnp.zeros((n, n))
-    Q = jnp.zeros((n,))
-    for b in bodies:
-        Jv, Jw, Th = b.J_v, b.J_w, b.inertia
-        M = M + b.mass * (Jv.T @ Jv) + Jw.T @ Th @ Jw
-        gyro = jnp.cross(b.omega, Th @ b.omega)
-        Q = Q + Jv.T @ (b.force - b.mass * b.a_rem)
-        Q = Q + Jw.T @ (b.torque - Th @ b.alpha_rem - gyro)
+    _check_same_n(bodies)
+    m = jnp.stack([b.mass for b in bodies])  # (k,)
+    Th = jnp.stack([b.inertia for b in bodies])  # (k, 3, 3)
+    Jv = jnp.stack([b.J_v for b in bodies])  # (k, 3, n)
+    Jw = jnp.stack([b.J_w for b in bodies])  # (k, 3, n)
+    # Theta J_w : (k, 3, n)
+    ThJw = jnp.sum(Th[:, :, :, None] * Jw[:, None, :, :], axis=2)
+    M = jnp.sum(m[:, None, None, None] * Jv[:, :, :, None] * Jv[:, :, None, :], axis=(0, 1))
+    M = M + jnp.sum(Jw[:, :, :, None] * ThJw[:, :, None, :], axis=(0, 1))
+    F = jnp.stack([b.force - b.mass * b.a_rem for b in bodies])  # (k, 3)
+    w = jnp.stack([b.omega for b in bodies])
+    alpha = jnp.stack([b.alpha_rem for b in bodies])
+    Th_w = jnp.sum(Th * w[:, None, :], axis=2)
+    Th_a = jnp.sum(Th * alpha[:, None, :], axis=2)
+    T = jnp.stack([b.torque for b in bodies]) - Th_a - jnp.cross(w, Th_w)
+    Q = jnp.sum(Jv * F[:, :, None], axis=(0, 1)) + jnp.sum(Jw * T[:, :, None], axis=(0, 1))
     return M, Q
+
+
+def solve_small(M: Any, Q: Any) -> Any:
+    """``M^-1 Q`` for a small, well-conditioned mass matrix (n <= ~20).
+
+    Computes the inverse and a fused matrix-vector product.  Inside ``lax.scan`` a mass matrix
+    that does not depend on the state (constant partial velocities) is inverted once, outside the
+    time loop (XLA's loop-invariant code motion), which makes this the fastest choice for vehicle
+    models; a state-dependent mass matrix costs one LAPACK inversion per evaluation.
+    """
+    return jnp.sum(jnp.linalg.inv(M) * Q[None, :], axis=1)
 
 
 def kinetic_energy(bodies: Sequence[RigidBody], z: Any) -> Any:
@@ -336,7 +359,7 @@ def solve_spd(M: Any, Q: Any) -> Any:
     """Solve ``M x = Q`` for a small symmetric positive-definite ``M`` by an unrolled Cholesky.
 
     The loops run over the static size ``n`` at trace time (``n^3/6`` multiply-adds, no LAPACK
-    call), which is what a mass matrix of a vehicle model (n <= ~20) wants inside ``lax.scan``.
+    call).
     ``Q`` may be (n,) or (n, k).  A non-positive pivot gives NaN (caught by the simulation's
     divergence check); :func:`check_mass_matrix` gives the readable message up front.
     """
@@ -369,9 +392,9 @@ def solve_spd(M: Any, Q: Any) -> Any:
 
 
 def generalized_accelerations(bodies: Sequence[RigidBody]) -> Any:
-    """``dz/dt = M^-1 Q`` (Eq. (3.47)) with :func:`assemble` and :func:`solve_spd`."""
+    """``dz/dt = M^-1 Q`` (Eq. (3.47)) with :func:`assemble` and :func:`solve_small`."""
     M, Q = assemble(bodies)
-    return solve_spd(M, Q)
+    return solve_small(M, Q)
 
 
 def check_mass_matrix(

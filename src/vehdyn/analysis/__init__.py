@@ -1,0 +1,1 @@
+"""Studies on models: equilibria, steady states, limits, linear analysis."""
