@@ -51,6 +51,19 @@ def _state(q: dict[str, Any], v: float = 0.0, R: float = 1.0) -> Any:
     return pp.STATES.pack(x)
 
 
+def _eq_residual(y: Any, p: pp.PitchPlaneParams) -> Any:
+    q = dict(zip(_EQ_UNKNOWNS, y, strict=True))
+    zdot, _ = pp.dynamics(_state(q), jnp.zeros(len(pp.INPUTS)), p)
+    # accelerations are M^-1 Q with a regular M, so zdot = 0 <=> Q = 0
+    return zdot[jnp.array([1, 2, 3, 5])]
+
+
+_EQ_RESIDUAL = jax.jit(_eq_residual)
+_EQ_JACOBIAN = jax.jit(jax.jacfwd(_eq_residual))
+_FORCES = jax.jit(lambda q, u, p: pp.forces(q, jnp.zeros(7), u, p))
+_KINEMATICS = jax.jit(lambda q, p: pp.wheel_kinematics(q, jnp.zeros(7), p))
+
+
 def equilibrium(
     p: pp.PitchPlaneParams, *, tol: float = 1e-10, max_iter: int = 50
 ) -> dict[str, float]:
@@ -64,41 +77,32 @@ def equilibrium(
     Raises :class:`~vehdyn.SimulationError` if Newton does not converge (e.g. a tire lifts off).
     """
     u0 = jnp.zeros(len(pp.INPUTS))
-
-    def residual(y: Any) -> Any:
-        q = dict(zip(_EQ_UNKNOWNS, y, strict=True))
-        zdot, _ = pp.dynamics(_state(q), u0, p)
-        # accelerations are M^-1 Q; M is regular, so zdot = 0 <=> Q = 0.  Scale back to forces.
-        return zdot[jnp.array([1, 2, 3, 5])]
-
-    res = jax.jit(residual)
-    jac = jax.jit(jax.jacfwd(residual))
+    res = lambda y: _EQ_RESIDUAL(jnp.asarray(y), p)  # noqa: E731
+    jac = lambda y: _EQ_JACOBIAN(jnp.asarray(y), p)  # noqa: E731
     s0 = pp.static_loads(p)
     n = p.n_tires
     # start: springs at their static force, tires at the linear deflection
-    y = np.array(
-        [
-            -float(s0["F_z1"] + s0["F_z2"]) / (n * float(p.tire1.c_z1 + p.tire2.c_z1)),
-            0.0,
-            float((s0["F_F1"] - p.F_F1_0) / p.c_A1),
-            float((s0["F_F2"] - p.F_F2_0) / p.c_A2),
-        ]
-    )
+    z1 = float((s0["F_F1"] - p.F_F1_0) / p.c_A1)
+    z2 = float((s0["F_F2"] - p.F_F2_0) / p.c_A2)
+    d1 = float(s0["F_z1"] / (n * p.tire1.c_z1))
+    d2 = float(s0["F_z2"] / (n * p.tire2.c_z1))
+    beta = ((-d2 - z2) - (-d1 - z1)) / float(p.a1 + p.a2)
+    y = np.array([-d1 - z1 + float(p.a1) * beta, beta, z1, z2])
     for _ in range(max_iter):
-        r = np.asarray(res(jnp.asarray(y)))
+        r = np.asarray(res(y))
         if not np.all(np.isfinite(r)):
             break
-        step = np.linalg.solve(np.asarray(jac(jnp.asarray(y))), -r)
+        step = np.linalg.solve(np.asarray(jac(y)), -r)
         y = y + step
         if np.max(np.abs(step)) < tol:
             break
     else:
         raise SimulationError(f"equilibrium: Newton did not converge in {max_iter} iterations")
-    r = np.asarray(res(jnp.asarray(y)))
+    r = np.asarray(res(y))
     if not (np.all(np.isfinite(r)) and np.max(np.abs(r)) < 1e-6):
         raise SimulationError(f"equilibrium: no static position found (residual {r})")
     q = dict(zip(_EQ_UNKNOWNS, (float(v) for v in y), strict=True))
-    f = pp.forces(_state(q)[:7], jnp.zeros(7), u0, p)
+    f = _FORCES(_state(q)[:7], u0, p)
     out = dict(q)
     for key in ("F_z1", "F_z2", "F_F1", "F_F2", "F_x1", "F_x2"):
         out[key] = float(f[key])
@@ -154,7 +158,7 @@ def steady_pitch(
     """
     if eq is None:
         eq = equilibrium(p)
-    k = pp.wheel_kinematics(jnp.asarray(rolling_state(p, 0.0, eq)[:7]), jnp.zeros(7), p)
+    k = _KINEMATICS(jnp.asarray(rolling_state(p, 0.0, eq)[:7]), p)
     x1, b1, x2, b2 = (float(k[n]) for n in ("dx1", "db1", "dx2", "db2"))
     m1, m2 = float(p.m_RK1 + p.m_R1), float(p.m_RK2 + p.m_R2)
     mG = float(p.m_A) + m1 + m2
@@ -254,7 +258,7 @@ def pitch_pole(
         raise ParameterError(f"pitch_pole: mode = {mode!r}: expected 'brake' or 'drive'")
     if eq is None:
         eq = equilibrium(p)
-    k = pp.wheel_kinematics(jnp.asarray(rolling_state(p, 0.0, eq)[:7]), jnp.zeros(7), p)
+    k = _KINEMATICS(jnp.asarray(rolling_state(p, 0.0, eq)[:7]), p)
     R = float(p.R)
     t1 = float(k["dx1"]) - (R * float(k["db1"]) if mode == "brake" else 0.0)
     t2 = float(k["dx2"]) - (R * float(k["db2"]) if mode == "brake" else 0.0)

@@ -249,11 +249,11 @@ def tmeasy_longitudinal(s: Any, F_z: Any, mu: Any, tp: LongitudinalTireParams) -
     FS = jnp.minimum(FS, FM)
     a = jnp.abs(s)
     sig = a / sM
-    F_adh = dF0 * a / (1.0 + sig * (sig + dF0 * sM / jnp.maximum(FM, 1e-9) - 2.0))
+    # adhesion branch written with the signed slip: odd and differentiable at s = 0
+    F_adh = dF0 * s / (1.0 + sig * (sig + dF0 * sM / jnp.maximum(FM, 1e-9) - 2.0))
     lam = jnp.clip((a - sM) / (sS - sM), 0.0, 1.0)
     F_mid = FM - (FM - FS) * lam**2 * (3.0 - 2.0 * lam)
-    F = jnp.where(a <= sM, F_adh, F_mid)
-    return jnp.sign(s) * F
+    return jnp.where(a <= sM, F_adh, jnp.sign(s) * F_mid)
 
 
 def tire_radial_force(dz: Any, dz_dot: Any, tp: LongitudinalTireParams) -> Any:
