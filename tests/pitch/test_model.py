@@ -191,42 +191,16 @@ def test_kinematics_validation():
 
 
 # ------------------------------------------------------------------ tire
-def test_tmeasy_characteristic_points(car):
+def test_road_friction_is_peak_coefficient(car):
+    """``mu`` of the model is the peak force coefficient at the nominal load (any road)."""
     tp = car.tire1
-    Fz = float(tp.F_zN)
-    mu0 = float(tp.FM_1 / tp.F_zN)  # the friction the characteristic stands for (no scaling)
-    F = jax.jit(lambda s: pp.tmeasy_longitudinal(s, Fz, mu0, tp))
-    np.testing.assert_allclose(F(tp.sM_1), tp.FM_1, rtol=1e-12)  # maximum at sM
-    np.testing.assert_allclose(F(tp.sS_1), tp.FS_1, rtol=1e-12)  # sliding from sS on
-    np.testing.assert_allclose(F(0.99), tp.FS_1, rtol=1e-12)
-    np.testing.assert_allclose(jax.grad(F)(0.0), tp.dF0_1, rtol=1e-10)  # initial slope
-    np.testing.assert_allclose(jax.grad(F)(float(tp.sM_1) - 1e-9), 0.0, atol=1e-2)  # a maximum
-    np.testing.assert_allclose(F(-0.3), -F(0.3), rtol=1e-14)  # odd
-    # load interpolation passes the values at 2 F_zN; friction scales the maximum
-    np.testing.assert_allclose(
-        pp.tmeasy_longitudinal(tp.sM_2, 2 * Fz, mu0, tp), tp.FM_2, rtol=1e-12
-    )
-    np.testing.assert_allclose(
-        pp.tmeasy_longitudinal(tp.sM_1 * 0.5 / mu0, Fz, 0.5, tp), 0.5 * Fz, rtol=1e-12
-    )
-
-
-def test_tire_radial_stiffness_eq_2_37_2_38(car):
-    tp = car.tire1
-    a2 = (tp.c_z2**2 - tp.c_z1**2) / (4 * tp.F_zN)
-    a1 = np.sqrt(tp.c_z1**2 - 4 * a2 * tp.F_zN)
-    for load, c_ref in ((tp.F_zN, tp.c_z1), (2 * tp.F_zN, tp.c_z2)):
-        dz = (-a1 + np.sqrt(a1**2 + 4 * a2 * load)) / (2 * a2)
-        np.testing.assert_allclose(pp.tire_radial_force(dz, 0.0, tp), load, rtol=1e-12)
-        c = jax.grad(lambda d: pp.tire_radial_force(d, 0.0, tp))(dz)
-        np.testing.assert_allclose(c, c_ref, rtol=1e-12)
-    assert float(pp.tire_radial_force(-0.01, -5.0, tp)) == 0.0  # lift-off
-
-
-def test_tire_validation(car):
-    with pytest.raises(
-        ParameterError, match=r"LongitudinalTireParams.sS_1 = 0.1 \[-\]: expected >"
-    ):
-        car.tire1.replace(sS_1=0.1)
-    with pytest.raises(ParameterError, match=r"LongitudinalTireParams.dF0_1"):
-        car.tire1.replace(dF0_1=1000.0)
+    Fz = float(tp.Fz_N)
+    mu0 = float(tp.FMx_N) / Fz
+    F = jax.jit(lambda s, mu: pp.longitudinal_force(s, Fz, mu, tp))
+    for mu in (1.0, 0.5, 0.1):
+        s_peak = float(tp.sMx_N) * mu / mu0  # TMeasy friction scaling moves the peak slip too
+        np.testing.assert_allclose(F(-s_peak, mu), -mu * Fz, rtol=1e-12)
+        grid = np.linspace(-1.0, 1.0, 2001)
+        assert np.max(np.abs(np.asarray(jax.vmap(F, (0, None))(grid, mu)))) <= mu * Fz * (1 + 1e-12)
+    # at the measurement's own friction the tire module's values are reproduced
+    np.testing.assert_allclose(F(float(tp.sMx_N), mu0), tp.FMx_N, rtol=1e-12)

@@ -25,6 +25,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from vehdyn import tire
 from vehdyn.core.errors import ParameterError, SimulationError
 from vehdyn.models import pitch_plane as pp
 
@@ -84,8 +85,8 @@ def equilibrium(
     # start: springs at their static force, tires at the linear deflection
     z1 = float((s0["F_F1"] - p.F_F1_0) / p.c_A1)
     z2 = float((s0["F_F2"] - p.F_F2_0) / p.c_A2)
-    d1 = float(s0["F_z1"] / (n * p.tire1.c_z1))
-    d2 = float(s0["F_z2"] / (n * p.tire2.c_z1))
+    d1 = float(tire.static_deflection(s0["F_z1"] / n, p.tire1))
+    d2 = float(tire.static_deflection(s0["F_z2"] / n, p.tire2))
     beta = ((-d2 - z2) - (-d1 - z1)) / float(p.a1 + p.a2)
     y = np.array([-d1 - z1 + float(p.a1) * beta, beta, z1, z2])
     for _ in range(max_iter):
@@ -128,12 +129,11 @@ def brake_split(M_B: Any, nu: float) -> tuple[Any, Any]:
     return nu_f * M_B, (1.0 - nu_f) * M_B
 
 
-def tire_stiffness(F_z_axle: float, tp: pp.LongitudinalTireParams, n_tires: float) -> float:
+def tire_stiffness(F_z_axle: float, tp: tire.TMeasyParams, n_tires: float) -> float:
     """Radial stiffness of an axle [N/m] (``n_tires`` tires) at the axle load ``F_z_axle``,
     the tangent ``dF_z/d dz`` of Eq. (2.36): ``c = sqrt(a1^2 + 4 a2 F_z)``."""
-    a2 = (tp.c_z2**2 - tp.c_z1**2) / (4.0 * tp.F_zN)
-    a1_sq = tp.c_z1**2 - 4.0 * a2 * tp.F_zN
-    return float(n_tires * np.sqrt(a1_sq + 4.0 * a2 * F_z_axle / n_tires))
+    a1, a2 = (float(v) for v in tire.radial_coefficients(tp))
+    return float(n_tires * np.sqrt(a1**2 + 4.0 * a2 * F_z_axle / n_tires))
 
 
 def steady_pitch(

@@ -32,9 +32,10 @@ Forces (last columns of tables 3.1, 3.2):
   ``+T_Bi``, where ``T_Bi = M_Bi tanh(phid_Ri / omega_B)`` is the dry-friction torque of the
   brake, ``M_Bi >= 0`` its commanded magnitude (the regularisation speed ``omega_B`` replaces
   stick-slip; a locked wheel creeps at about ``omega_B``);
-* tire forces at the contact point, a distance ``R`` below the wheel centre: ``F_xi`` from the
-  longitudinal TMeasy characteristic (:mod:`vehdyn.models.pitch_plane` uses
-  :func:`tmeasy_longitudinal`, Fig. 2.7), ``F_zi`` from the tire deflection, Eqs. (2.34)-(2.39).
+* tire forces at the contact point, a distance ``R`` below the wheel centre, from the TMeasy
+  tire of :mod:`vehdyn.tire`: ``F_xi`` from the longitudinal characteristic (Fig. 2.7, see
+  :func:`longitudinal_force`), ``F_zi`` from the tire deflection (Eqs. (2.34)-(2.39)); each axle
+  carries ``n_tires`` equal tires.
 
 Vertical positions: ``z_A`` is the vertical displacement of the chassis centre of gravity from the
 position in which the tires just touch the flat road with ``z_i = 0``, ``beta_A = 0``; the tire
@@ -58,6 +59,7 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 
+from vehdyn import tire
 from vehdyn.core.model import Model
 from vehdyn.core.multibody import RigidBody, assemble, body, solve_small
 from vehdyn.core.params import param, parameters
@@ -69,15 +71,14 @@ __all__ = [
     "OUTPUTS",
     "SPEEDS",
     "STATES",
-    "LongitudinalTireParams",
     "PitchPlaneParams",
     "SuspensionKinematics",
     "bodies",
     "dynamics",
     "linear_kinematics",
+    "longitudinal_force",
     "static_loads",
     "static_preloads",
-    "tmeasy_longitudinal",
 ]
 
 POSITIONS = ("x_A", "z_A", "beta_A", "z_1", "phi_R1", "z_2", "phi_R2")
@@ -177,97 +178,18 @@ def linear_kinematics(dx_dz: float, dbeta_dz: float, travel: float = 0.2) -> Sus
 
 
 # --------------------------------------------------------------------------- tire
-@parameters
-class LongitudinalTireParams:
-    """Longitudinal TMeasy characteristic and radial stiffness of one tire (Fig. 2.7, Eq. (2.36)).
+def longitudinal_force(s_x: Any, F_z: Any, mu: Any, tp: tire.TMeasyParams) -> Any:
+    """Longitudinal TMeasy force ``F_x(s_x)`` [N] of one tire on a road of friction ``mu``.
 
-    The characteristic values are given at the nominal load ``F_zN`` and at ``2 F_zN`` and are
-    interpolated in the load as TMeasy does: forces and the initial slope with
-    ``X(q) = q [2 X1 - X2/2 - (X1 - X2/2) q]``, slips linearly, ``q = F_z / F_zN``.  The road
-    friction ``mu`` of the model is read as the peak force coefficient at the nominal load: forces
-    and slips are scaled by ``mu / mu_0`` with ``mu_0 = FM_1 / F_zN`` (so that
-    ``F_max(F_zN) = mu F_zN``); the initial slope is kept (TMeasy's friction scaling).
+    The 1-D characteristic of :mod:`vehdyn.tire` (Fig. 2.7) with the load-dependent curve values
+    (:func:`vehdyn.tire.characteristics_at`).  ``mu`` is read as the road's peak friction
+    coefficient at the nominal load: the tire's relative friction is ``mu / mu_0`` with
+    ``mu_0 = FMx_N / Fz_N`` (the peak coefficient of the measurement), so that
+    ``F_x,max(F_z^N) = mu F_z^N`` (this keeps the bound ``v^2 / (2 mu g)`` of the stopping
+    distance meaningful).
     """
-
-    F_zN: float = param("N", "nominal wheel load", gt=0)
-    dF0_1: float = param("N", "initial slope dF0 at F_zN (per unit slip)", gt=0)
-    dF0_2: float = param("N", "initial slope dF0 at 2 F_zN", gt=0)
-    sM_1: float = param("-", "slip of the maximum at F_zN", gt=0)
-    sM_2: float = param("-", "slip of the maximum at 2 F_zN", gt=0)
-    FM_1: float = param("N", "maximum force at F_zN", gt=0)
-    FM_2: float = param("N", "maximum force at 2 F_zN", gt=0)
-    sS_1: float = param("-", "slip where full sliding starts at F_zN", gt=0)
-    sS_2: float = param("-", "slip where full sliding starts at 2 F_zN", gt=0)
-    FS_1: float = param("N", "sliding force at F_zN", gt=0)
-    FS_2: float = param("N", "sliding force at 2 F_zN", gt=0)
-    c_z1: float = param("N/m", "radial stiffness at F_zN, Eq. (2.37)", gt=0)
-    c_z2: float = param("N/m", "radial stiffness at 2 F_zN, Eq. (2.38)", gt=0)
-    d_z: float = param("N s/m", "radial damping d_R, Eq. (2.39)", ge=0)
-    v_N: float = param("m/s", "slip regularisation speed in the denominator of Eq. (2.51)", gt=0)
-
-    def _validate(self) -> None:
-        for k in ("1", "2"):
-            sM, sS = getattr(self, "sM_" + k), getattr(self, "sS_" + k)
-            FM, FS, dF0 = (
-                getattr(self, "FM_" + k),
-                getattr(self, "FS_" + k),
-                getattr(self, "dF0_" + k),
-            )
-            if not sS > sM:
-                self._fail(
-                    "sS_" + k, f"> sM_{k} = {float(sM):g} (sliding starts after the maximum)"
-                )
-            if not FS <= FM:
-                self._fail("FS_" + k, f"<= FM_{k} = {float(FM):g}")
-            if not dF0 * sM >= FM:
-                self._fail("dF0_" + k, f">= FM_{k}/sM_{k} = {float(FM / sM):g} (a maximum at sM)")
-        if not self.c_z2 >= self.c_z1:
-            self._fail("c_z2", f">= c_z1 = {float(self.c_z1):g} (progressive tire)")
-
-
-def _load_interp(x1: Any, x2: Any, q: Any) -> Any:
-    return q * (2 * x1 - 0.5 * x2 - (x1 - 0.5 * x2) * q)
-
-
-def tmeasy_longitudinal(s: Any, F_z: Any, mu: Any, tp: LongitudinalTireParams) -> Any:
-    """Longitudinal tire force ``F_x(s_x)`` [N] of the TMeasy characteristic (Fig. 2.7).
-
-    ``0 <= |s| <= sM``: ``F = dF0 s / (1 + σ (σ + dF0 sM / FM - 2))``, ``σ = |s| / sM``;
-    ``sM < |s| < sS``: ``F = FM - (FM - FS) λ² (3 - 2 λ)``, ``λ = (|s| - sM) / (sS - sM)``;
-    ``|s| >= sS``: ``F = FS``; odd in ``s``.  Initial slope ``dF0``, maximum ``FM`` at ``sM``,
-    sliding force ``FS`` from ``sS`` on; continuous with continuous slope.
-    """
-    q = jnp.maximum(F_z, 0.0) / tp.F_zN
-    scale = mu * tp.F_zN / tp.FM_1  # mu_0 = FM_1 / F_zN
-    dF0 = _load_interp(tp.dF0_1, tp.dF0_2, q)
-    FM = scale * _load_interp(tp.FM_1, tp.FM_2, q)
-    FS = scale * _load_interp(tp.FS_1, tp.FS_2, q)
-    sM = scale * (tp.sM_1 + (tp.sM_2 - tp.sM_1) * (q - 1.0))
-    sS = scale * (tp.sS_1 + (tp.sS_2 - tp.sS_1) * (q - 1.0))
-    # keep the shape valid at small loads: a maximum needs dF0 sM >= FM (slope of a secant)
-    FM = jnp.minimum(FM, dF0 * sM)
-    FS = jnp.minimum(FS, FM)
-    a = jnp.abs(s)
-    sig = a / sM
-    # adhesion branch written with the signed slip: odd and differentiable at s = 0
-    F_adh = dF0 * s / (1.0 + sig * (sig + dF0 * sM / jnp.maximum(FM, 1e-9) - 2.0))
-    lam = jnp.clip((a - sM) / (sS - sM), 0.0, 1.0)
-    F_mid = FM - (FM - FS) * lam**2 * (3.0 - 2.0 * lam)
-    return jnp.where(a <= sM, F_adh, jnp.sign(s) * F_mid)
-
-
-def tire_radial_force(dz: Any, dz_dot: Any, tp: LongitudinalTireParams) -> Any:
-    """Wheel load ``F_z = max(0, a1 dz + a2 dz² + d_z dz_dot)`` [N], Eqs. (2.35)-(2.39).
-
-    ``a1``, ``a2`` follow from the stiffnesses at ``F_zN`` and ``2 F_zN`` (Eqs. (2.37),
-    (2.38)): with ``c = a1 + 2 a2 dz`` and ``F = a1 dz + a2 dz²`` one gets ``c² = a1² + 4 a2 F``,
-    so ``a2 = (c_z2² - c_z1²) / (4 F_zN)`` and ``a1 = sqrt(c_z1² - 4 a2 F_zN)``.
-    The tire only pushes (``F_z >= 0``, lift-off).
-    """
-    a2 = (tp.c_z2**2 - tp.c_z1**2) / (4.0 * tp.F_zN)
-    a1 = jnp.sqrt(jnp.maximum(tp.c_z1**2 - 4.0 * a2 * tp.F_zN, 0.0))
-    dzp = jnp.maximum(dz, 0.0)
-    return jnp.maximum(a1 * dzp + a2 * dzp**2 + tp.d_z * dz_dot * (dz > 0), 0.0)
+    c = tire.characteristics_at(F_z, tp, mu * tp.Fz_N / tp.FMx_N)
+    return tire.characteristic(s_x, c.dF0x, c.sMx, c.FMx, c.sSx, c.FSx)
 
 
 # --------------------------------------------------------------------------- parameters
@@ -301,8 +223,8 @@ class PitchPlaneParams:
     F_F2_0: float = param("N", "rear suspension force at z_2 = 0 (preload)", ge=0)
     kin1: SuspensionKinematics = param("", "front suspension kinematics x_1(z_1), beta_1(z_1)")
     kin2: SuspensionKinematics = param("", "rear suspension kinematics x_2(z_2), beta_2(z_2)")
-    tire1: LongitudinalTireParams = param("", "front tire")
-    tire2: LongitudinalTireParams = param("", "rear tire")
+    tire1: tire.TMeasyParams = param("", "front tire (TMeasy, longitudinal part used)")
+    tire2: tire.TMeasyParams = param("", "rear tire (TMeasy, longitudinal part used)")
     n_tires: float = param("-", "tires per axle", gt=0)
     mu: float = param("-", "road friction coefficient", gt=0)
     omega_B: float = param("rad/s", "regularisation speed of the brake friction torque", gt=0)
@@ -412,12 +334,13 @@ def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams) -> dict[str, Any]:
     v = dict(zip(SPEEDS, zs, strict=True))
     inp = INPUTS.unpack(u)
     n = p.n_tires
-    F_z1 = n * tire_radial_force(k["dz1"], k["dzd1"], p.tire1)
-    F_z2 = n * tire_radial_force(k["dz2"], k["dzd2"], p.tire2)
-    s1 = -(k["vx1"] - p.R * k["Om1"]) / (p.R * jnp.abs(k["Om1"]) + p.tire1.v_N)
-    s2 = -(k["vx2"] - p.R * k["Om2"]) / (p.R * jnp.abs(k["Om2"]) + p.tire2.v_N)
-    F_x1 = n * tmeasy_longitudinal(s1, F_z1 / n, p.mu, p.tire1)
-    F_x2 = n * tmeasy_longitudinal(s2, F_z2 / n, p.mu, p.tire2)
+    # per tire: deflection -> wheel load (Eqs. (2.34)-(2.39)), slip (2.51), force (Fig. 2.7)
+    F_z1 = n * tire.wheel_load(k["dz1"], k["dzd1"], p.tire1)
+    F_z2 = n * tire.wheel_load(k["dz2"], k["dzd2"], p.tire2)
+    s1 = tire.slips(k["vx1"], 0.0, k["Om1"], p.R, p.tire1)[0]
+    s2 = tire.slips(k["vx2"], 0.0, k["Om2"], p.R, p.tire2)[0]
+    F_x1 = n * longitudinal_force(s1, F_z1 / n, p.mu, p.tire1)
+    F_x2 = n * longitudinal_force(s2, F_z2 / n, p.mu, p.tire2)
     F_F1 = p.F_F1_0 + p.c_A1 * s["z_1"] + p.d_A1 * v["zd_1"]
     F_F2 = p.F_F2_0 + p.c_A2 * s["z_2"] + p.d_A2 * v["zd_2"]
     T_B1 = inp.M_B1 * jnp.tanh(v["phid_R1"] / p.omega_B)

@@ -4,10 +4,10 @@ provenance: >
   axle, both sides together): chassis 1200 kg, wheel bodies 2 x 25 kg and wheels 2 x 15 kg per
   axle, wheelbase 2.6 m, chassis centre of gravity 0.25 m above the wheel centres (h = 0.55 m as in
   Fig. 3.4), loaded radius 0.30 m.  Spring rates give body frequencies of about 1.25 Hz (front) and
-  1.4 Hz (rear), dampers about 35 % of critical.  Tires: TMeasy "engineer's guess" pattern of a
-  70-series passenger-car tire at F_zN = 4000 N (Rill, Tyre Colloquium 2015; see
-  shared/reference/facts.md): dF0/Fz = 18.6758 | 20.1757, sM = 0.17 | 0.15, FM/Fz = 1.1205 | 1.072,
-  sS = 0.9 | 0.95, FS/Fz = 0.8766 | 0.8245; radial stiffness 200 | 230 kN/m, damping 200 N s/m.
+  1.4 Hz (rear), dampers about 35 % of critical.  Tires: two per axle, the vehdyn tire preset
+  tire/passenger_car_205_55R16 (an engineer's guess after Rill 2015, see that file) with one change:
+  the slip regularisation speed v_N = 0.5 m/s instead of 0.01 m/s, so that explicit RK4 stays
+  stable down to standstill at dt <= 0.2 ms (the slip stiffness grows like 1/(v + v_N)).
   Linear kinematics without anti-dive/anti-squat (dx/dz = 0, dbeta/dz = 0); spring preloads are
   the static values of Eq. (3.54), so z_1 = z_2 = 0 is the static position.  Not a measured car.
 params:
@@ -34,20 +34,43 @@ params:
   kin1: {z: [-0.2, 0.2], x: [0.0, 0.0], beta: [0.0, 0.0]}
   kin2: {z: [-0.2, 0.2], x: [0.0, 0.0], beta: [0.0, 0.0]}
   tire1: &tire
-    F_zN: 4000.0
-    dF0_1: 74703.2
-    dF0_2: 161405.6
-    sM_1: 0.17
-    sM_2: 0.15
-    FM_1: 4482.0
-    FM_2: 8576.0
-    sS_1: 0.9
-    sS_2: 0.95
-    FS_1: 3506.4
-    FS_2: 6596.0
-    c_z1: 200000.0
-    c_z2: 230000.0
-    d_z: 200.0
+    r0: 0.31595
+    b: 0.205
+    Fz_N: 3800.0
+    cz_N: 210643.015521
+    cz_2N: 231707.317073
+    d_R: 1428.238812
+    dF0x_N: 70968.04
+    sMx_N: 0.17
+    FMx_N: 4257.9
+    sSx_N: 0.9
+    FSx_N: 3331.08
+    dF0x_2N: 153335.32
+    sMx_2N: 0.15
+    FMx_2N: 8147.2
+    sSx_2N: 0.95
+    FSx_2N: 6266.2
+    dF0y_N: 56946.04
+    sMy_N: 0.18197
+    FMy_N: 3831.92
+    sSy_N: 0.82534
+    FSy_N: 3189.758
+    dF0y_2N: 76383.8
+    sMy_2N: 0.24472
+    FMy_2N: 6840.228
+    sSy_2N: 0.91309
+    FSy_2N: 5835.432
+    nL0_N: 0.178
+    sy0_N: 0.19107
+    syE_N: 0.82534
+    nL0_2N: 0.19
+    sy0_2N: 0.25695
+    syE_2N: 0.91309
+    c_x: 189578.713969
+    d_x: 1354.946306
+    c_y: 168514.412417
+    d_y: 1277.455628
+    f_r: 0.015
     v_N: 0.5
   tire2: *tire
   n_tires: 2.0
