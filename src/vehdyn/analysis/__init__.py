@@ -1,1 +1,1 @@
-"""Studies on models: equilibria, steady states, limits, linear analysis."""
+"""Studies layer: closed-form limits, steady states and linear analyses on top of the models."""
