@@ -45,7 +45,7 @@ import numpy as np
 import vehdyn
 from vehdyn.analysis.pitch import rolling_state
 from vehdyn.core.model import Model
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import SignalLayout
 from vehdyn.core.units import G_NOTES
 from vehdyn.models import pitch_plane as pp
@@ -66,7 +66,7 @@ __all__ = [
 
 
 @parameters
-class AbsParams:
+class AbsParams(ParamsBase):
     """Parameters of the ABS law and of the brake hydraulics (section 3.3.5)."""
 
     enabled: bool = param(
@@ -162,7 +162,7 @@ def brake_torque_rate(mode: Any, M_B: Any, demand: Any, p: AbsParams) -> Any:
 
 # --------------------------------------------------------------------------- closed loop
 @parameters
-class AbsBrakingParams:
+class AbsBrakingParams(ParamsBase):
     """The planar vehicle with its brake system and ABS."""
 
     vehicle: pp.PitchPlaneParams = param("", "planar pitch model")

@@ -364,7 +364,7 @@ def solve_spd(M: Any, Q: Any) -> Any:
     divergence check); :func:`check_mass_matrix` gives the readable message up front.
     """
     n = M.shape[0]
-    L = [[None] * n for _ in range(n)]
+    L: list[list[Any]] = [[None] * n for _ in range(n)]
     for j in range(n):
         s = M[j, j]
         for k in range(j):

@@ -62,7 +62,7 @@ import numpy as np
 from vehdyn import tire
 from vehdyn.core.model import Model
 from vehdyn.core.multibody import RigidBody, assemble, body, solve_small
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import SignalLayout
 
 __all__ = [
@@ -88,7 +88,7 @@ SPEEDS = ("xd_A", "zd_A", "betad_A", "zd_1", "phid_R1", "zd_2", "phid_R2")
 
 # --------------------------------------------------------------------------- kinematics
 @parameters
-class SuspensionKinematics:
+class SuspensionKinematics(ParamsBase):
     """Suspension kinematics ``x_i(z_i)``, ``beta_i(z_i)`` of one axle, Eq. (3.37).
 
     A table over the wheel travel ``z`` (relative to the chassis, jounce positive), interpolated
@@ -194,7 +194,7 @@ def longitudinal_force(s_x: Any, F_z: Any, mu: Any, tp: tire.TMeasyParams) -> An
 
 # --------------------------------------------------------------------------- parameters
 @parameters
-class PitchPlaneParams:
+class PitchPlaneParams(ParamsBase):
     """Parameters of the planar pitch model (Fig. 3.8, tables 3.1, 3.2).
 
     Wheel bodies and wheels stand for a whole axle (both sides together); ``n_tires`` tires per

@@ -52,7 +52,8 @@ def reproduce(rep: Reproduction) -> None:
         ),
     }
     torques = np.linspace(0.0, 4000.0, 9)
-    decel, pitch = [], {}
+    decel: list[float] = []
+    pitch: dict[str, list[float]] = {}
     for label, p in variants.items():
         e = eq if p is car else ap.equilibrium(p)
         rows = [ap.steady_pitch(p, M_B1=NU * m, M_B2=(1 - NU) * m, eq=e) for m in torques]
