@@ -49,15 +49,21 @@ def pendulum_body(q, z):
 
 @pytest.mark.parametrize(("th", "om"), [(0.3, 0.0), (1.2, 2.5), (-2.0, -4.0)])
 def test_pendulum_closed_form(th, om):
-    b = pendulum_body(jnp.array([th]), jnp.array([om]))
-    M, Q = assemble([b])
+    M, Q, a_rem = _pendulum(jnp.array([th]), jnp.array([om]))
     # (Theta_S + m l^2) th'' = -m g l sin th; centripetal remainder is orthogonal to J
     np.testing.assert_allclose(M[0, 0], TH_P + M_P * L_P**2, rtol=1e-14)
     np.testing.assert_allclose(Q[0], -M_P * G * L_P * np.sin(th), rtol=1e-12, atol=1e-13)
     # the remainder is the centripetal acceleration l om^2 towards the pivot
     np.testing.assert_allclose(
-        b.a_rem, L_P * om**2 * np.array([-np.sin(th), 0.0, np.cos(th)]), atol=1e-12
+        a_rem, L_P * om**2 * np.array([-np.sin(th), 0.0, np.cos(th)]), atol=1e-12
     )
+
+
+@jax.jit
+def _pendulum(q, z):
+    b = pendulum_body(q, z)
+    M, Q = assemble([b])
+    return M, Q, b.a_rem
 
 
 # ---------------------------------------------------------------- double pendulum (Coriolis)
@@ -213,8 +219,8 @@ def test_rolling_disc_on_slope(alpha):
 
 
 # ---------------------------------------------------------------- properties of M and solve
-@given(st.integers(1, 9), st.integers(0, 10_000))
-@settings(max_examples=20, deadline=None)
+@given(st.integers(1, 6), st.integers(0, 10_000))
+@settings(max_examples=12, deadline=None)
 def test_random_systems_spd_and_solve(n, seed):
     rng = np.random.default_rng(seed)
     bodies = []

@@ -136,3 +136,21 @@ def test_brake_split_validation():
         ap.brake_split(100.0, 1.2)
     with pytest.raises(ParameterError, match=r"nu = -0.1"):
         ap.brake_split(100.0, -0.1)
+
+
+def test_drive_pitch_and_anti_squat(car, car_eq):
+    """Rear drive squats the car (nose up, beta < 0); without kinematics the springs take the
+    whole load transfer, so the pitch per acceleration equals the brake value with the opposite
+    sign.  A rear wheel centre moving backwards in jounce (dx_2/dz_2 < 0) supports the drive
+    force against the jounce: anti-squat, less pitch."""
+    dr = ap.steady_pitch(car, M_A2=1500.0, eq=car_eq)
+    br = ap.steady_pitch(car, M_B1=1050.0, M_B2=450.0, eq=car_eq)
+    assert dr["a_x"] > 0
+    assert dr["beta_A"] < 0
+    np.testing.assert_allclose(dr["pitch_per_accel"], br["pitch_per_accel"], rtol=1e-9)
+    squat = car.replace(kin2=pp.linear_kinematics(-0.3, 0.0))
+    ds = ap.steady_pitch(squat, M_A2=1500.0)
+    assert 0 > ds["beta_A"] > dr["beta_A"]
+    assert ap.anti_dive(squat, 0.0, drive=True)["rear"] > 0.1
+    # the drive pole uses the wheel-centre path, ignoring the wheel-body rotation
+    assert ap.pitch_pole(squat, mode="drive")["t2"] == pytest.approx(-0.3)
