@@ -56,6 +56,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
@@ -335,16 +336,22 @@ def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams) -> dict[str, Any]:
     inp = INPUTS.unpack(u)
     n = p.n_tires
     # per tire: deflection -> wheel load (Eqs. (2.34)-(2.39)), slip (2.51), force (Fig. 2.7)
-    F_z1 = n * tire.wheel_load(k["dz1"], k["dzd1"], p.tire1)
-    F_z2 = n * tire.wheel_load(k["dz2"], k["dzd2"], p.tire2)
-    s1 = tire.slips(k["vx1"], 0.0, k["Om1"], p.R, p.tire1)[0]
-    s2 = tire.slips(k["vx2"], 0.0, k["Om2"], p.R, p.tire2)[0]
-    F_x1 = n * longitudinal_force(s1, F_z1 / n, p.mu, p.tire1)
-    F_x2 = n * longitudinal_force(s2, F_z2 / n, p.mu, p.tire2)
-    F_F1 = p.F_F1_0 + p.c_A1 * s["z_1"] + p.d_A1 * v["zd_1"]
-    F_F2 = p.F_F2_0 + p.c_A2 * s["z_2"] + p.d_A2 * v["zd_2"]
-    T_B1 = inp.M_B1 * jnp.tanh(v["phid_R1"] / p.omega_B)
-    T_B2 = inp.M_B2 * jnp.tanh(v["phid_R2"] / p.omega_B)
+    # both axles at once on stacked arrays (fewer, larger kernels in the compiled step)
+    tp = jax.tree_util.tree_map(lambda a, b: jnp.stack([a, b]), p.tire1, p.tire2)
+    pair = lambda key: jnp.stack([k[key + "1"], k[key + "2"]])  # noqa: E731
+    F_z = n * tire.wheel_load(pair("dz"), pair("dzd"), tp)
+    s_x = tire.slips(pair("vx"), 0.0, pair("Om"), p.R, tp)[0]
+    F_x = n * longitudinal_force(s_x, F_z / n, p.mu, tp)
+    F_z1, F_z2, s1, s2, F_x1, F_x2 = F_z[0], F_z[1], s_x[0], s_x[1], F_x[0], F_x[1]
+    F_F = (
+        jnp.stack([p.F_F1_0, p.F_F2_0])
+        + jnp.stack([p.c_A1, p.c_A2]) * jnp.stack([s["z_1"], s["z_2"]])
+        + jnp.stack([p.d_A1, p.d_A2]) * jnp.stack([v["zd_1"], v["zd_2"]])
+    )
+    T_B = jnp.stack([inp.M_B1, inp.M_B2]) * jnp.tanh(
+        jnp.stack([v["phid_R1"], v["phid_R2"]]) / p.omega_B
+    )
+    F_F1, F_F2, T_B1, T_B2 = F_F[0], F_F[1], T_B[0], T_B[1]
     return {
         "F_x1": F_x1, "F_x2": F_x2, "F_z1": F_z1, "F_z2": F_z2, "F_F1": F_F1, "F_F2": F_F2,
         "T_B1": T_B1, "T_B2": T_B2, "M_A1": inp.M_A1, "M_A2": inp.M_A2, "s_1": s1, "s_2": s2,
