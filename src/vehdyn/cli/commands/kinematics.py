@@ -1,0 +1,75 @@
+"""``vehdyn kinematics``: sweep a suspension's hardpoints, write tables and plots.
+
+Examples::
+
+    vehdyn kinematics --list
+    vehdyn kinematics midsize_front_double_wishbone --out kin/ --steering midsize_rack_and_pinion
+    vehdyn kinematics my_axle.yaml --out kin/ --travel 0.09 --points 121
+
+The hardpoint file uses the parameter-file format (``type`` = one of the hardpoint classes of
+``vehdyn.kinematics.suspensions``, ``provenance``, ``params``); see ``docs/kinematics.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from vehdyn.core.errors import ConfigError
+from vehdyn.io.config import load_params
+from vehdyn.io.kinematics import analyse_axle, load_hardpoints, resolve_path
+from vehdyn.io.paths import prepare_output_dir
+from vehdyn.kinematics import (
+    RackPinionParams,
+)
+from vehdyn.kinematics.data import list_hardpoints
+
+NAME = "kinematics"
+HELP = "sweep a suspension (built-in name or hardpoint YAML): tables and plots into --out"
+
+
+def configure(p: argparse.ArgumentParser) -> None:
+    p.add_argument("hardpoints", nargs="?", help="built-in name (see --list) or a YAML file")
+    p.add_argument("--out", type=Path, help="output folder")
+    p.add_argument("--list", action="store_true", help="list the built-in hardpoint sets")
+    p.add_argument("--travel", type=float, default=0.08, help="max wheel travel [m] (±)")
+    p.add_argument("--points", type=int, default=101, help="travel grid points (odd)")
+    p.add_argument(
+        "--steering",
+        help="RackPinionParams file or built-in name: also sweep the rack (steered corners)",
+    )
+    p.add_argument("--rack-points", type=int, default=41, help="rack grid points")
+    p.add_argument(
+        "--overwrite", action="store_true", help="write into an existing non-empty folder"
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    from vehdyn.plot.style import save
+
+    if args.list:
+        for n in list_hardpoints():
+            print(n)
+        return 0
+    if not args.hardpoints or args.out is None:
+        raise ConfigError("kinematics: expected a hardpoint set and --out (or --list)")
+    hp = load_hardpoints(args.hardpoints)
+    steering = None
+    if args.steering:
+        steering = load_params(RackPinionParams, resolve_path(args.steering))
+    out = prepare_output_dir(args.out, overwrite=args.overwrite)
+    name = Path(args.hardpoints).stem
+    summary = analyse_axle(
+        hp,
+        name,
+        path=lambda f: out / f,
+        save_figure=lambda fig, stem: save(fig, out / f"{stem}.png"),
+        travel=args.travel,
+        points=args.points,
+        steering=steering,
+        rack_points=args.rack_points,
+    )
+    for k, v in summary.items():
+        print(f"{k:>28s}  {v:.6g}")
+    print(f"tables and plots written to {out}")
+    return 0
