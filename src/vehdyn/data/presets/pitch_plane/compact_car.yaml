@@ -1,0 +1,79 @@
+type: PitchPlaneParams
+provenance: >
+  Engineer's choice for a compact passenger car in the planar model of section 3.4 (values per
+  axle, both sides together): chassis 1200 kg, wheel bodies 2 x 25 kg and wheels 2 x 15 kg per
+  axle, wheelbase 2.6 m, chassis centre of gravity 0.25 m above the wheel centres (h = 0.55 m as in
+  Fig. 3.4), loaded radius 0.30 m.  Spring rates give body frequencies of about 1.25 Hz (front) and
+  1.4 Hz (rear), dampers about 35 % of critical.  Tires: two per axle, the vehdyn tire preset
+  tire/passenger_car_205_55R16 (an engineer's guess after Rill 2015, see that file) with one change:
+  the slip regularisation speed v_N = 0.5 m/s instead of 0.01 m/s, so that explicit RK4 stays
+  stable down to standstill at dt <= 0.2 ms (the slip stiffness grows like 1/(v + v_N)).
+  Linear kinematics without anti-dive/anti-squat (dx/dz = 0, dbeta/dz = 0); spring preloads are
+  the static values of Eq. (3.54), so z_1 = z_2 = 0 is the static position.  Not a measured car.
+params:
+  m_A: 1200.0
+  Theta_A: 1800.0
+  m_RK1: 50.0
+  Theta_RK1: 4.0
+  m_R1: 30.0
+  Theta_R1: 2.4
+  m_RK2: 50.0
+  Theta_RK2: 4.0
+  m_R2: 30.0
+  Theta_R2: 2.4
+  a1: 1.2
+  a2: 1.4
+  h_R: 0.25
+  R: 0.30
+  c_A1: 40000.0
+  d_A1: 3500.0
+  c_A2: 42000.0
+  d_A2: 3500.0
+  F_F1_0: 6338.7692307692305
+  F_F2_0: 5433.2307692307695
+  kin1: {z: [-0.2, 0.2], x: [0.0, 0.0], beta: [0.0, 0.0]}
+  kin2: {z: [-0.2, 0.2], x: [0.0, 0.0], beta: [0.0, 0.0]}
+  tire1: &tire
+    r0: 0.31595
+    b: 0.205
+    Fz_N: 3800.0
+    cz_N: 210643.015521
+    cz_2N: 231707.317073
+    d_R: 1428.238812
+    dF0x_N: 70968.04
+    sMx_N: 0.17
+    FMx_N: 4257.9
+    sSx_N: 0.9
+    FSx_N: 3331.08
+    dF0x_2N: 153335.32
+    sMx_2N: 0.15
+    FMx_2N: 8147.2
+    sSx_2N: 0.95
+    FSx_2N: 6266.2
+    dF0y_N: 56946.04
+    sMy_N: 0.18197
+    FMy_N: 3831.92
+    sSy_N: 0.82534
+    FSy_N: 3189.758
+    dF0y_2N: 76383.8
+    sMy_2N: 0.24472
+    FMy_2N: 6840.228
+    sSy_2N: 0.91309
+    FSy_2N: 5835.432
+    nL0_N: 0.178
+    sy0_N: 0.19107
+    syE_N: 0.82534
+    nL0_2N: 0.19
+    sy0_2N: 0.25695
+    syE_2N: 0.91309
+    c_x: 189578.713969
+    d_x: 1354.946306
+    c_y: 168514.412417
+    d_y: 1277.455628
+    f_r: 0.015
+    v_N: 0.5
+  tire2: *tire
+  n_tires: 2.0
+  mu: 1.0
+  omega_B: 1.0
+  g: 9.81
