@@ -6,12 +6,14 @@
   semi-trailing / trailing arm / swing axle, twist beam, four-link solid axle);
 * :mod:`.sweep` -- characteristics over wheel and rack travel;
 * :mod:`.steering` -- rack and pinion, steering trapezoid, Ackermann deviation;
+* :mod:`.bus_linkage` -- the bus steering linkage of Fig. 1.7 (spatial);
 * :mod:`.tables` -- characteristic tables, file format, smooth JAX lookup;
 * :mod:`.data` -- the built-in hardpoint files.
 
 See ``docs/kinematics.md``.
 """
 
+from vehdyn.kinematics.bus_linkage import BusSteeringParams, bus_steering
 from vehdyn.kinematics.solver import KinematicsError, solve_pose
 from vehdyn.kinematics.steering import (
     LeverArmParams,
@@ -44,6 +46,7 @@ from vehdyn.kinematics.tables import (
 
 __all__ = [
     "ArmHardpoints",
+    "BusSteeringParams",
     "DoubleWishboneHardpoints",
     "KinematicTable",
     "KinematicsError",
@@ -56,6 +59,7 @@ __all__ = [
     "SweepResult",
     "TrapezoidParams",
     "TwistBeamHardpoints",
+    "bus_steering",
     "corner_channels",
     "lever_arm_steering",
     "load_table",

@@ -14,6 +14,7 @@ from vehdyn.core.errors import ConfigError
 
 __all__ = [
     "BUILTIN_AXLES",
+    "BUS_STEERING",
     "LEVER_ARMS",
     "STEERING",
     "TRAPEZOIDS",
@@ -42,6 +43,9 @@ TRAPEZOIDS = ("coach_front_trapezoid",)
 LEVER_ARMS = ("truck_lever_arm_steering",)
 """Lever-arm steering systems (``LeverArmParams``)."""
 
+BUS_STEERING = ("coach_bus_steering",)
+"""Bus steering linkages of Fig. 1.7 (``BusSteeringParams``)."""
+
 HARDPOINT_TYPES = (
     "DoubleWishboneHardpoints",
     "McPhersonHardpoints",
@@ -58,7 +62,7 @@ def _root() -> Path:
 
 def list_hardpoints() -> list[str]:
     """Names of the built-in hardpoint files (suspension geometry, not steering boxes)."""
-    steer = set(STEERING.values()) | set(TRAPEZOIDS) | set(LEVER_ARMS)
+    steer = set(STEERING.values()) | set(TRAPEZOIDS) | set(LEVER_ARMS) | set(BUS_STEERING)
     return sorted(p.stem for p in _root().glob("*.yaml") if p.stem not in steer)
 
 
