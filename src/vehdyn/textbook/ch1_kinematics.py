@@ -18,14 +18,17 @@ from vehdyn.core.frames import rot_x, rot_z
 from vehdyn.io.config import load_params
 from vehdyn.io.kinematics import analyse_axle, load_hardpoints
 from vehdyn.kinematics import (
+    BusSteeringParams,
     LeverArmParams,
     RackPinionParams,
     TrapezoidParams,
+    bus_steering,
     lever_arm_steering,
     trapezoid_steering,
 )
 from vehdyn.kinematics import geometry as geo
 from vehdyn.kinematics.data import (
+    BUS_STEERING,
     LEVER_ARMS,
     STEERING,
     TRAPEZOIDS,
@@ -184,3 +187,80 @@ def reproduce(rep: Any) -> None:
             unit="-",
             source="section 1.3.3",
         )
+
+    for name in BUS_STEERING:
+        _bus(rep, name, load_params(BusSteeringParams, hardpoint_path(name)))
+
+
+def _bus(rep: Any, name: str, bp: BusSteeringParams) -> None:
+    """Bus steering linkage (Fig. 1.7): characteristics over the steering range."""
+    from vehdyn.plot.kinematics import plot_steering
+
+    res = bus_steering(bp)
+    rep.save_figure(plot_steering({name: res}, title=f"{name}: bus steering (Fig. 1.7)"), name)
+    i0 = len(res.delta_L) // 2
+    src = "section 1.3.5, Fig. 1.7"
+    rep.add(
+        f"{name}: overall steering ratio at centre",
+        computed=float(res.ratio[i0]),
+        unit="-",
+        source=src,
+    )
+    for label, k in (("left", -1), ("right", 0)):
+        rep.add(
+            f"{name}: inner wheel angle at {label} lock",
+            unit="deg",
+            source=src,
+            computed=abs(float(res.delta_inner[k])) * _DEG,
+        )
+        rep.add(
+            f"{name}: outer wheel angle at {label} lock",
+            unit="deg",
+            source=src,
+            computed=abs(float(res.delta_outer[k])) * _DEG,
+        )
+        rep.add(
+            f"{name}: overall steering ratio at {label} lock",
+            unit="-",
+            source=src,
+            computed=float(res.ratio[k]),
+        )
+    for turn, sign in (("left", 1.0), ("right", -1.0)):
+        pos = sign * res.delta_inner > 0
+        inner = sign * res.delta_inner[pos]
+        order = np.argsort(inner)
+        for ang in (20.0, 40.0):
+            dev = sign * np.interp(
+                np.radians(ang), inner[order], res.ackermann_deviation[pos][order]
+            )
+            rep.add(
+                f"{name}: Ackermann deviation at {ang:g} deg inner angle ({turn} turn)",
+                computed=float(dev) * _DEG,
+                unit="deg",
+                source="Eq. (4.4), Fig. 1.7",
+            )
+    rows = [
+        [
+            float(a) * _DEG,
+            float(h) * _DEG,
+            float(d1) * _DEG,
+            float(d2) * _DEG,
+            float(dd) * _DEG,
+            float(i),
+        ]
+        for a, h, d1, d2, dd, i in zip(
+            res.delta_L,
+            res.rack,
+            res.delta_left,
+            res.delta_right,
+            res.ackermann_deviation,
+            res.ratio,
+            strict=True,
+        )
+    ][::4]
+    rep.save_table(
+        f"{name}_characteristics",
+        ["δ_L [deg]", "δ_H [deg]", "δ_left [deg]", "δ_right [deg]", "Δδ1 [deg]", "ratio [-]"],
+        rows,
+        title=f"{name}: bus steering linkage over the steering range (Fig. 1.7, Eq. 4.4)",
+    )
