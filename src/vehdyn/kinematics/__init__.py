@@ -34,7 +34,14 @@ from vehdyn.kinematics.suspensions import (
     mechanism_for,
     mirror,
 )
-from vehdyn.kinematics.sweep import SweepResult, corner_channels, sweep_rack, sweep_travel
+from vehdyn.kinematics.sweep import (
+    AntiPitchParams,
+    SweepResult,
+    corner_channels,
+    sweep_rack,
+    sweep_travel,
+    with_anti_pitch,
+)
 from vehdyn.kinematics.tables import (
     KinematicTable,
     load_table,
@@ -45,6 +52,7 @@ from vehdyn.kinematics.tables import (
 )
 
 __all__ = [
+    "AntiPitchParams",
     "ArmHardpoints",
     "BusSteeringParams",
     "DoubleWishboneHardpoints",
@@ -74,4 +82,5 @@ __all__ = [
     "sweep_travel",
     "table_from_sweep",
     "trapezoid_steering",
+    "with_anti_pitch",
 ]

@@ -176,7 +176,9 @@ def anti_pitch_percent(
     ±dx_P/dz_P`` (tables: ``tan_pitch_P``), for inboard brakes or drives with half-shafts the
     wheel-centre velocity (``tan_pitch_C``).  100 % means the axle's share
     ``force_fraction`` of the braking (driving) force produces no suspension travel:
-    ``anti = tan θ · (l / h) · fraction · 100``.
+    ``anti = tan θ · (l / h) · fraction · 100``.  Signs: with the slope ``dx/dz`` of the point's
+    path (jounce positive), ``tan θ = +dx/dz`` on a front axle and ``−dx/dz`` on a rear axle
+    (derivation in :func:`vehdyn.kinematics.sweep.with_anti_pitch`, which applies them).
     """
     return 100.0 * tan_theta * wheelbase / h_cg * force_fraction
 

@@ -29,7 +29,14 @@ Channels (all SI; angles in rad; "ratio" = element compression per wheel travel)
 ``kingpin``         kingpin inclination σ, Eq. (1.5) [rad]   (steered suspensions only)
 ``lever_d``         disturbing-force lever d (Fig. 1.15) [m] (steered suspensions only)
 ``n_K``, ``r_S``    kinematic kingpin offset and caster offset (Fig. 1.15) [m]
+``anti_brake``      anti-dive (front) / anti-lift (rear) in braking [%]   (with ``anti=``)
+``anti_drive``      anti-lift (front) / anti-squat (rear) in driving [%]  (with ``anti=``)
 ==================  ========================================================================
+
+The anti-pitch channels need vehicle data (wheelbase, centre-of-gravity height, brake and
+drive force shares, where brake and drive torques are reacted): pass :class:`AntiPitchParams`
+as ``anti=`` to :func:`sweep_travel`, or add them to a finished sweep with
+:func:`with_anti_pitch`.
 """
 
 from __future__ import annotations
@@ -45,6 +52,7 @@ from jax import Array
 from scipy.interpolate import CubicSpline
 
 from vehdyn.core.frames import rotation_from_vector
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.kinematics import geometry as geo
 from vehdyn.kinematics.solver import (
     Mechanism,
@@ -57,12 +65,15 @@ from vehdyn.kinematics.solver import (
 from vehdyn.kinematics.suspensions import design_axis, mechanism_for
 
 __all__ = [
+    "ANTI_POINTS",
     "CHANNEL_UNITS",
+    "AntiPitchParams",
     "SweepResult",
     "channel_names",
     "corner_channels",
     "sweep_rack",
     "sweep_travel",
+    "with_anti_pitch",
 ]
 
 CHANNEL_UNITS = {
@@ -90,6 +101,8 @@ CHANNEL_UNITS = {
     "lever_d": "m",
     "n_K": "m",
     "r_S": "m",
+    "anti_brake": "%",
+    "anti_drive": "%",
 }
 
 
@@ -301,15 +314,22 @@ def _run(mech: Mechanism | None, hp: Any, grid: Any, var: str, fixed: float) -> 
 
 
 def sweep_travel(
-    hp: Any, travel: Any, *, rack: float = 0.0, mech: Mechanism | None = None
+    hp: Any,
+    travel: Any,
+    *,
+    rack: float = 0.0,
+    mech: Mechanism | None = None,
+    anti: AntiPitchParams | None = None,
 ) -> SweepResult:
     """Characteristics over the wheel travel grid ``travel`` [m] at fixed ``rack`` [m].
 
-    Raises :class:`~vehdyn.kinematics.solver.KinematicsError` naming the constraint and the
+    With ``anti`` (:class:`AntiPitchParams`) the sweep also has the channels ``anti_brake``
+    and ``anti_drive`` [%] (:func:`with_anti_pitch`).  Raises :class:`~vehdyn.kinematics.solver.KinematicsError` naming the constraint and the
     travel where the loops cannot be closed, :class:`~vehdyn.ParameterError` for hardpoints
     that do not fix the carrier.
     """
-    return _run(mech, hp, travel, "travel", rack)
+    res = _run(mech, hp, travel, "travel", rack)
+    return res if anti is None else with_anti_pitch(res, anti)
 
 
 def sweep_rack(
@@ -317,3 +337,82 @@ def sweep_rack(
 ) -> SweepResult:
     """Characteristics over the rack-travel grid ``rack`` [m] at fixed wheel ``travel`` [m]."""
     return _run(mech, hp, rack, "rack", travel)
+
+
+ANTI_POINTS = ("contact_point", "wheel_centre")
+"""Where a brake or drive force acts on the suspension (see :class:`AntiPitchParams`)."""
+
+
+@parameters
+class AntiPitchParams(ParamsBase):
+    """Vehicle data for the anti-dive / anti-lift / anti-squat percentages of one axle (3.4.5).
+
+    ``brake_point`` / ``drive_point``: ``contact_point`` if the torque is reacted by the wheel
+    carrier or the axle body (brakes on the carrier; drive with the final drive on a solid
+    axle) -- the support angle then follows from the contact-point path (``tan_pitch_P``);
+    ``wheel_centre`` if it is reacted by the body (inboard brakes; half-shaft drive), which
+    leaves the force at the wheel centre (``tan_pitch_C``).
+    """
+
+    axle: str = param("", "front | rear: the axle this corner belongs to", static=True)
+    wheelbase: float = param("m", "wheelbase l = a + b", gt=0)
+    cg_height: float = param("m", "centre-of-gravity height h above the track", gt=0)
+    brake_fraction: float = param("-", "this axle's share of the braking force", ge=0, le=1)
+    drive_fraction: float = param("-", "this axle's share of the driving force", ge=0, le=1)
+    brake_point: str = param("", "contact_point | wheel_centre (see class doc)", static=True)
+    drive_point: str = param("", "contact_point | wheel_centre (see class doc)", static=True)
+
+    def _validate(self) -> None:
+        from vehdyn.core.errors import ParameterError
+
+        for name, allowed in (
+            ("axle", ("front", "rear")),
+            ("brake_point", ANTI_POINTS),
+            ("drive_point", ANTI_POINTS),
+        ):
+            if getattr(self, name) not in allowed:
+                raise ParameterError(
+                    f"AntiPitchParams.{name} = {getattr(self, name)!r}: expected one of "
+                    f"{', '.join(allowed)}"
+                )
+
+
+def with_anti_pitch(sweep: SweepResult, p: AntiPitchParams) -> SweepResult:
+    """The sweep with the channels ``anti_brake`` and ``anti_drive`` [%] added (section 3.4.5).
+
+    Virtual work of the longitudinal tire force F_x on the wheel travel z adds
+    ``(dx/dz) F_x`` to the spring force (cf. Eq. (3.52), ``∂x/∂z F_x``).  In steady braking
+    or driving with the acceleration a the wheel load of the front axle changes by
+    ``+m a h / l``, of the rear axle by ``−m a h / l``, while the axle's longitudinal force is
+    ``fraction · m a``.  The spring force stays unchanged (100 %) if
+    ``σ (dx/dz) = h / (l · fraction)``, σ = +1 front, −1 rear, so
+
+        anti = 100 · σ · (dx/dz) · (l / h) · fraction       [%],
+
+    with ``dx/dz = tan_pitch_P`` or ``tan_pitch_C`` (see :class:`AntiPitchParams`); σ (dx/dz)
+    is the tangent of the side-view angle of the line from the force's point to the pitch pole
+    (Fig. 3.9), i.e. :func:`~vehdyn.kinematics.geometry.anti_pitch_percent` with the signed
+    slope.  Front axle: anti-dive (braking) and anti-lift (driving); rear axle: anti-lift
+    (braking) and anti-squat (driving).  Values and slopes along the sweep are the same
+    linear map of the (exact) ``tan_pitch_*`` values and their slopes.
+    """
+    if sweep.variable != "travel":
+        from vehdyn.core.errors import ParameterError
+
+        raise ParameterError(
+            f"with_anti_pitch: expected a wheel-travel sweep, got variable {sweep.variable!r}"
+        )
+    sigma = 1.0 if p.axle == "front" else -1.0
+    channel = {"contact_point": "tan_pitch_P", "wheel_centre": "tan_pitch_C"}
+    values, slopes = dict(sweep.values), dict(sweep.slopes)
+    for name, point, frac in (
+        ("anti_brake", p.brake_point, p.brake_fraction),
+        ("anti_drive", p.drive_point, p.drive_fraction),
+    ):
+        k = float(geo.anti_pitch_percent(sigma, p.wheelbase, p.cg_height, frac))
+        values[name] = k * sweep.values[channel[point]]
+        slopes[name] = k * sweep.slopes[channel[point]]
+    names = tuple(n for n in sweep.channels if n not in ("anti_brake", "anti_drive"))
+    return dataclasses.replace(
+        sweep, channels=(*names, "anti_brake", "anti_drive"), values=values, slopes=slopes
+    )
