@@ -90,3 +90,22 @@ def test_validation() -> None:
         _anti("middle", 0.5, 0.5)
     with pytest.raises(ParameterError, match=r"AntiPitchParams\.brake_fraction"):
         _anti("front", 1.5, 0.5)
+
+
+def test_cli_anti_channels(tmp_path, capsys) -> None:
+    from vehdyn.cli.main import main
+    from vehdyn.kinematics import load_table
+
+    anti = tmp_path / "anti.yaml"
+    anti.write_text(
+        "type: AntiPitchParams\nprovenance: test vehicle\nparams:\n  axle: rear\n"
+        "  wheelbase: 2.7\n  cg_height: 0.55\n  brake_fraction: 0.3\n  drive_fraction: 1.0\n"
+        "  brake_point: contact_point\n  drive_point: wheel_centre\n"
+    )
+    out = tmp_path / "kin"
+    name = "sedan_rear_semi_trailing_arm"
+    args = ["kinematics", name, "--out", str(out), "--points", str(TRAVEL.size)]
+    assert main([*args, "--anti", str(anti)]) == 0
+    table = load_table(out / f"{name}_travel")
+    assert table.names[-2:] == ("anti_brake", "anti_drive")
+    assert "anti_drive" in capsys.readouterr().out

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -98,6 +99,13 @@ def test_small_angle_transmission_matches_lever_arm_ratios(coach, res) -> None:
     assert jac[0] == pytest.approx(steer, rel=1e-10)
     assert jac[4] == pytest.approx(d1, rel=1e-10)
     assert jac[5] == pytest.approx(d1, rel=1e-10)  # mirror-symmetric wheel side
+    # the public differentiable solve (custom_root, reverse mode) gives the same implicit
+    # derivative as the sweep's explicit -F_z^-1 F_h, at the centre and at a steered position
+    grad = jax.jit(jax.grad(lambda h: bus.bus_steering_solve(p, h)[4]))
+    assert float(grad(0.0)) == pytest.approx(d1, rel=1e-10)
+    k = N - 3
+    d_sweep = np.asarray(bus._sweep(p, dl)[1])[k, 4] * float(p.box_ratio)
+    assert float(grad(float(dl[k]) / float(p.box_ratio))) == pytest.approx(d_sweep, rel=1e-10)
     # exact implicit derivative in the sweep: i = i_box / (dδ_mean/dδ_H)
     assert res.ratio[N // 2] == pytest.approx(float(p.box_ratio) / d1, rel=1e-10)
 
@@ -116,3 +124,18 @@ def test_validation(coach) -> None:
         coach.replace(kingpin_axis=[0.0, 0.1, -1.0])
     with pytest.raises(ParameterError, match=r"BusSteeringParams\.arm_joint"):
         coach.replace(arm_joint=[0.0, 1.0])
+
+
+def test_cli_bus_steering(tmp_path, capsys) -> None:
+    from vehdyn.cli.main import main
+
+    out = tmp_path / "bus"
+    rc = main(["kinematics", BUS_STEERING[0], "--out", str(out), "--rack-points", str(N)])
+    assert rc == 0
+    table = np.loadtxt(out / f"{BUS_STEERING[0]}_steering.csv", delimiter=",", skiprows=1)
+    assert table.shape == (N, 7)
+    assert (out / f"{BUS_STEERING[0]}_steering.png").is_file()
+    text = capsys.readouterr().out
+    assert "inner_angle_left_lock" in text
+    main(["kinematics", "--list"])
+    assert "coach_bus_steering  (bus steering linkage)" in capsys.readouterr().out

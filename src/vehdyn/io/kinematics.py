@@ -12,7 +12,10 @@ import numpy as np
 from vehdyn.core.errors import ConfigError
 from vehdyn.io.config import load_params, load_yaml
 from vehdyn.kinematics import (
+    AntiPitchParams,
+    BusSteeringParams,
     RackPinionParams,
+    bus_steering,
     mechanism_for,
     mirror,
     rack_and_pinion,
@@ -23,7 +26,7 @@ from vehdyn.kinematics import (
 from vehdyn.kinematics.data import hardpoint_path
 from vehdyn.kinematics.suspensions import SUSPENSION_TYPES
 
-__all__ = ["analyse_axle", "load_hardpoints", "resolve_path"]
+__all__ = ["analyse_axle", "analyse_bus_steering", "load_hardpoints", "resolve_path", "yaml_type"]
 
 
 def resolve_path(name: str) -> Path:
@@ -31,6 +34,12 @@ def resolve_path(name: str) -> Path:
     if p.suffix in (".yaml", ".yml") or p.exists():
         return p
     return hardpoint_path(name)
+
+
+def yaml_type(name: str) -> str | None:
+    """The ``type`` key of a built-in or user parameter file (``None`` if absent)."""
+    raw = load_yaml(resolve_path(name))
+    return raw.get("type") if isinstance(raw, dict) else None
 
 
 def load_hardpoints(name: str) -> Any:
@@ -53,12 +62,14 @@ def analyse_axle(
     points: int = 101,
     steering: RackPinionParams | None = None,
     rack_points: int = 41,
+    anti: AntiPitchParams | None = None,
 ) -> dict[str, float]:
     """Sweep one corner (and its steering), write tables and figures; return key numbers.
 
     Files: ``<name>_travel.csv/.json`` (format ``vehdyn-kinematics/1``), ``<name>_travel.png``,
     ``<name>_wireframe.png``, and with ``steering`` ``<name>_steering.csv`` and
     ``<name>_steering.png``.  ``path(filename)`` and ``save_figure(fig, stem)`` place them.
+    With ``anti`` the travel table has the channels ``anti_brake`` and ``anti_drive`` [%].
     """
     from vehdyn.plot.kinematics import plot_steering, plot_travel, plot_wireframe
 
@@ -67,7 +78,7 @@ def analyse_axle(
     if not 0.0 < travel < 0.5:
         raise ConfigError(f"--travel = {travel}: expected 0 < travel < 0.5 m")
     grid = np.linspace(-travel, travel, points)
-    left = sweep_travel(hp, grid)
+    left = sweep_travel(hp, grid, anti=anti)
     table = table_from_sweep(left)
     save_table(table, path(f"{name}_travel.csv").with_suffix(""), source=name)
     path(f"{name}_travel.json")
@@ -89,6 +100,9 @@ def analyse_axle(
         "tan_pitch_P": float(left["tan_pitch_P"][i0]),
         "max_residual": float(np.abs(left.residual).max()),
     }
+    if anti is not None:
+        out["anti_brake"] = float(left["anti_brake"][i0])
+        out["anti_drive"] = float(left["anti_drive"][i0])
     if "spring_ratio" in left.values:
         out["spring_ratio"] = float(left["spring_ratio"][i0])
     if "caster" in left.values:
@@ -124,3 +138,50 @@ def analyse_axle(
         out["ackermann_deviation_at_lock"] = float(st.ackermann_deviation[-1])
         out["track"] = st.track
     return out
+
+
+def analyse_bus_steering(
+    p: BusSteeringParams,
+    name: str,
+    *,
+    path: Callable[[str], Path],
+    save_figure: Callable[[Any, str], Any],
+    points: int = 41,
+) -> dict[str, float]:
+    """Bus steering linkage (Fig. 1.7) from lock to lock: ``<name>_steering.csv`` (δ_L, δ_H,
+    δ_left, δ_right, δ1^A, Δδ1, ratio; rad, -) and ``<name>_steering.png``; key numbers."""
+    from vehdyn.plot.kinematics import plot_steering
+
+    if points < 3 or points % 2 == 0:
+        raise ConfigError(f"--rack-points = {points}: expected an odd number >= 3")
+    st = bus_steering(p, n=points)
+    rows = np.column_stack(
+        [
+            st.delta_L,
+            st.rack,
+            st.delta_left,
+            st.delta_right,
+            st.ackermann_outer,
+            st.ackermann_deviation,
+            st.ratio,
+        ]
+    )
+    header = "delta_L,delta_H,delta_left,delta_right,ackermann_outer,ackermann_deviation,ratio"
+    np.savetxt(
+        path(f"{name}_steering.csv"),
+        rows,
+        delimiter=",",
+        header=header + "  # rad, rad, rad, rad, rad, rad, -",
+        comments="",
+        fmt="%.17g",
+    )
+    save_figure(
+        plot_steering({name: st}, title=f"{name}: bus steering (Fig. 1.7)"), f"{name}_steering"
+    )
+    return {
+        "steering_ratio": float(st.ratio[points // 2]),
+        "inner_angle_left_lock": float(st.delta_inner[-1]),
+        "inner_angle_right_lock": float(-st.delta_inner[0]),
+        "ackermann_deviation_left_lock": float(st.ackermann_deviation[-1]),
+        "ackermann_deviation_right_lock": float(-st.ackermann_deviation[0]),
+    }

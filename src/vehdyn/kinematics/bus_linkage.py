@@ -159,40 +159,52 @@ def _heading(p: BusSteeringParams, side: float, theta: Array) -> Array:
     return jnp.arctan2(-e[0], e[1])
 
 
+def _initial_guess(p: BusSteeringParams, dh: Array) -> Array:
+    """Linearised solution -J_z^{-1} J_h δ_H at the design position."""
+    z00 = jnp.zeros(4)
+    jz = jax.jacfwd(lambda z: bus_steering_residual(p, 0.0, z))(z00)
+    jh = jax.jacfwd(lambda h: bus_steering_residual(p, h, z00))(0.0)
+    return -jnp.linalg.solve(jz, jh) * dh
+
+
+def _with_headings(p: BusSteeringParams, z: Array) -> Array:
+    return jnp.concatenate([z, jnp.stack([_heading(p, 1.0, z[2]), _heading(p, -1.0, z[3])])])
+
+
 def bus_steering_solve(p: BusSteeringParams, delta_h: ArrayLike) -> Array:
     """Angles ``[δ_G, δ_GR, θ1, θ2, δ1, δ2]`` [rad] for the Pitman-arm angle δ_H [rad].
 
     δ_G, δ_GR: left and right lever-arm rotations; θ1, θ2: kingpin rotations; δ1, δ2: wheel
     steering angles (left, right).  Newton's method started from the linearised solution,
-    implicit derivatives through ``lax.custom_root``; pure and jittable.
+    implicit derivatives through ``lax.custom_root``; pure, jittable and differentiable with
+    respect to δ_H and the layout.
     """
     dh = jnp.asarray(delta_h, dtype=float)
 
     def f(z: Array) -> Array:
         return bus_steering_residual(p, dh, z)
 
-    z00 = jnp.zeros(4)
-    jz = jax.jacfwd(lambda z: bus_steering_residual(p, 0.0, z))(z00)
-    jh = jax.jacfwd(lambda h: bus_steering_residual(p, h, z00))(0.0)
-    z0 = -jnp.linalg.solve(jz, jh) * jax.lax.stop_gradient(dh)
-
     def tangent_solve(g: Any, y: Array) -> Array:
         return jnp.linalg.solve(jax.jacobian(g)(y), y)
 
-    z = jax.lax.custom_root(
-        f, jax.lax.stop_gradient(z0), lambda fun, x0: newton(fun, x0, max_step=0.2), tangent_solve
-    )
-    return jnp.concatenate([z, jnp.stack([_heading(p, 1.0, z[2]), _heading(p, -1.0, z[3])])])
+    z0 = jax.lax.stop_gradient(_initial_guess(p, dh))
+    z = jax.lax.custom_root(f, z0, lambda fun, x0: newton(fun, x0, max_step=0.2), tangent_solve)
+    return _with_headings(p, z)
 
 
 def _sweep_one(p: BusSteeringParams, delta_l: Array) -> tuple[Array, Array, Array]:
-    def angles(dl: Array) -> Array:
-        return bus_steering_solve(p, dl / p.box_ratio)
+    """Angles, their exact derivatives d/dδ_L and the closure residual at one δ_L.
 
-    ang = angles(delta_l)
-    d_ang = jax.jacfwd(angles)(delta_l)
-    res = bus_steering_residual(p, delta_l / p.box_ratio, jax.lax.stop_gradient(ang[:4]))
-    return ang, d_ang, res
+    The derivative is the implicit-function one, ``dz/dδ_H = −F_z⁻¹ F_h`` at the solution,
+    written out here (cheaper to compile than forward-mode through ``custom_root``).
+    """
+    dh = delta_l / p.box_ratio
+    z = newton(lambda zz: bus_steering_residual(p, dh, zz), _initial_guess(p, dh), max_step=0.2)
+    jz = jax.jacfwd(lambda zz: bus_steering_residual(p, dh, zz))(z)
+    jh = jax.jacfwd(lambda h: bus_steering_residual(p, h, z))(dh)
+    dz = -jnp.linalg.solve(jz, jh) / p.box_ratio
+    ang, d_ang = jax.jvp(lambda zz: _with_headings(p, zz), (z,), (dz,))
+    return ang, d_ang, bus_steering_residual(p, dh, z)
 
 
 _sweep = jax.jit(jax.vmap(_sweep_one, in_axes=(None, 0)))

@@ -4,10 +4,12 @@ Examples::
 
     vehdyn kinematics --list
     vehdyn kinematics midsize_front_double_wishbone --out kin/ --steering midsize_rack_and_pinion
-    vehdyn kinematics my_axle.yaml --out kin/ --travel 0.09 --points 121
+    vehdyn kinematics my_axle.yaml --out kin/ --travel 0.09 --points 121 --anti anti.yaml
+    vehdyn kinematics coach_bus_steering --out kin/      # a bus steering linkage (Fig. 1.7)
 
 The hardpoint file uses the parameter-file format (``type`` = one of the hardpoint classes of
-``vehdyn.kinematics.suspensions``, ``provenance``, ``params``); see ``docs/kinematics.md``.
+``vehdyn.kinematics.suspensions``, ``provenance``, ``params``) or a ``BusSteeringParams`` file;
+``--anti`` takes an ``AntiPitchParams`` file; see ``docs/kinematics.md``.
 """
 
 from __future__ import annotations
@@ -17,12 +19,16 @@ from pathlib import Path
 
 from vehdyn.core.errors import ConfigError
 from vehdyn.io.config import load_params
-from vehdyn.io.kinematics import analyse_axle, load_hardpoints, resolve_path
-from vehdyn.io.paths import prepare_output_dir
-from vehdyn.kinematics import (
-    RackPinionParams,
+from vehdyn.io.kinematics import (
+    analyse_axle,
+    analyse_bus_steering,
+    load_hardpoints,
+    resolve_path,
+    yaml_type,
 )
-from vehdyn.kinematics.data import list_hardpoints
+from vehdyn.io.paths import prepare_output_dir
+from vehdyn.kinematics import AntiPitchParams, BusSteeringParams, RackPinionParams
+from vehdyn.kinematics.data import BUS_STEERING, list_hardpoints
 
 NAME = "kinematics"
 HELP = "sweep a suspension (built-in name or hardpoint YAML): tables and plots into --out"
@@ -38,7 +44,13 @@ def configure(p: argparse.ArgumentParser) -> None:
         "--steering",
         help="RackPinionParams file or built-in name: also sweep the rack (steered corners)",
     )
-    p.add_argument("--rack-points", type=int, default=41, help="rack grid points")
+    p.add_argument(
+        "--rack-points", type=int, default=41, help="rack (bus: steering-wheel) grid points"
+    )
+    p.add_argument(
+        "--anti",
+        help="AntiPitchParams YAML (axle, wheelbase, cg_height, ...): anti-dive/squat channels",
+    )
     p.add_argument(
         "--overwrite", action="store_true", help="write into an existing non-empty folder"
     )
@@ -50,15 +62,32 @@ def run(args: argparse.Namespace) -> int:
     if args.list:
         for n in list_hardpoints():
             print(n)
+        for n in BUS_STEERING:
+            print(f"{n}  (bus steering linkage)")
         return 0
     if not args.hardpoints or args.out is None:
         raise ConfigError("kinematics: expected a hardpoint set and --out (or --list)")
+    name = Path(args.hardpoints).stem
+    if yaml_type(args.hardpoints) == "BusSteeringParams":
+        bp = load_params(BusSteeringParams, resolve_path(args.hardpoints))
+        out = prepare_output_dir(args.out, overwrite=args.overwrite)
+        summary = analyse_bus_steering(
+            bp,
+            name,
+            path=lambda f: out / f,
+            save_figure=lambda fig, stem: save(fig, out / f"{stem}.png"),
+            points=args.rack_points,
+        )
+        for k, v in summary.items():
+            print(f"{k:>30s}  {v:.6g}")
+        print(f"table and plot written to {out}")
+        return 0
     hp = load_hardpoints(args.hardpoints)
+    anti = load_params(AntiPitchParams, Path(args.anti)) if args.anti else None
     steering = None
     if args.steering:
         steering = load_params(RackPinionParams, resolve_path(args.steering))
     out = prepare_output_dir(args.out, overwrite=args.overwrite)
-    name = Path(args.hardpoints).stem
     summary = analyse_axle(
         hp,
         name,
@@ -68,6 +97,7 @@ def run(args: argparse.Namespace) -> int:
         points=args.points,
         steering=steering,
         rack_points=args.rack_points,
+        anti=anti,
     )
     for k, v in summary.items():
         print(f"{k:>28s}  {v:.6g}")
