@@ -3,7 +3,8 @@
 * :mod:`.geometry` -- toe, camber, caster, kingpin inclination, offsets, screw axis, Ackermann;
 * :mod:`.solver` -- differentiable Newton loop closure, :class:`KinematicsError`;
 * :mod:`.suspensions` -- hardpoint sets and mechanisms (double wishbone, McPherson, five-link,
-  semi-trailing / trailing arm / swing axle, twist beam, four-link solid axle);
+  semi-trailing / trailing arm / swing axle, twist beam, four-link solid axle, solid axle with
+  Watt linkage);
 * :mod:`.sweep` -- characteristics over wheel and rack travel;
 * :mod:`.steering` -- rack and pinion, steering trapezoid, Ackermann deviation;
 * :mod:`.bus_linkage` -- the bus steering linkage of Fig. 1.7 (spatial);
@@ -31,6 +32,7 @@ from vehdyn.kinematics.suspensions import (
     MultiLinkHardpoints,
     SolidAxleHardpoints,
     TwistBeamHardpoints,
+    WattAxleHardpoints,
     mechanism_for,
     mirror,
 )
@@ -67,6 +69,7 @@ __all__ = [
     "SweepResult",
     "TrapezoidParams",
     "TwistBeamHardpoints",
+    "WattAxleHardpoints",
     "bus_steering",
     "corner_channels",
     "lever_arm_steering",

@@ -27,6 +27,7 @@ BUILTIN_AXLES = {
     "compact": ("compact_front_mcpherson", "compact_rear_twist_beam"),
     "sedan": (None, "sedan_rear_semi_trailing_arm"),
     "coach": (None, "coach_rear_solid_axle"),
+    "coach_watt": (None, "coach_rear_watt_axle"),
     "truck": ("truck_front_leaf_spring", None),
 }
 """Vehicle -> (front, rear) hardpoint file names (``None``: not provided)."""
@@ -53,6 +54,7 @@ HARDPOINT_TYPES = (
     "ArmHardpoints",
     "TwistBeamHardpoints",
     "SolidAxleHardpoints",
+    "WattAxleHardpoints",
 )
 
 

@@ -50,15 +50,19 @@ __all__ = [
     "SOLID_AXLE",
     "SUSPENSION_TYPES",
     "TWIST_BEAM",
+    "WATT_AXLE",
     "ArmHardpoints",
     "DoubleWishboneHardpoints",
     "McPhersonHardpoints",
     "MultiLinkHardpoints",
     "SolidAxleHardpoints",
     "TwistBeamHardpoints",
+    "WattAxleHardpoints",
     "design_axis",
     "mechanism_for",
     "mirror",
+    "watt_angle",
+    "watt_points",
 ]
 
 _EY = jnp.array([0.0, 1.0, 0.0])
@@ -637,6 +641,136 @@ SOLID_AXLE = Mechanism(
 )
 
 
+@parameters
+class WattAxleHardpoints(ParamsBase):
+    """Solid axle guided by three links and a Watt linkage, design position [m] (Fig. 1.2).
+
+    ``link_body[i]`` -- ``link_axle[i]`` are three ball-jointed links (e.g. two lower trailing
+    links and a central upper link).  Lateral guidance: the Watt centre link turns on the axle
+    about the axis through ``watt_pivot`` along ``watt_axis`` (usually x); its ends
+    ``watt_end[i]`` are joined by two rods to the body at ``watt_body[i]``.  Wheel centre,
+    spring and damper points of the left side.  ``link_names``: the three links, then the
+    Watt linkage.
+    """
+
+    link_body: Array = _pt("body joints of the three links, shape (3, 3)")
+    link_axle: Array = _pt("axle joints of the three links, shape (3, 3)")
+    watt_pivot: Array = _pt("centre-link pivot on the axle")
+    watt_axis: Array = param("-", "centre-link pivot direction on the axle (e.g. [1, 0, 0])")
+    watt_end: Array = _pt("centre-link ends (rod joints), shape (2, 3)")
+    watt_body: Array = _pt("body joints of the two Watt rods, shape (2, 3)")
+    wheel_center: Array = _pt("left wheel centre")
+    spring_body: Array = _pt("left spring upper seat (body)")
+    spring_axle: Array = _pt("left spring lower seat (axle)")
+    damper_body: Array = _pt("left damper upper mount (body)")
+    damper_axle: Array = _pt("left damper lower mount (axle)")
+    toe0: float = _angle("static toe angle, positive toe-in (1.2)")
+    camber0: float = _angle("static camber angle, positive top outwards (1.4)")
+    r_static: float = param("m", "static loaded tire radius", gt=0)
+    link_names: str = param(
+        "", "comma-separated names of the three links and the Watt linkage", static=True
+    )
+
+    def _validate(self) -> None:
+        _check_points(self)
+        _check_left(self)
+        for name, shape in (
+            ("link_body", (3, 3)),
+            ("link_axle", (3, 3)),
+            ("watt_end", (2, 3)),
+            ("watt_body", (2, 3)),
+            ("watt_axis", (3,)),
+        ):
+            got = np.shape(getattr(self, name))
+            if got != shape:
+                self._fail(name, f"shape {shape}, got {got}", 0.0)
+        if np.linalg.norm(np.asarray(self.watt_axis, dtype=float)) < 1e-9:
+            self._fail("watt_axis", "a non-zero direction", 0.0)
+        if len([n for n in self.link_names.split(",") if n.strip()]) != 4:
+            from vehdyn.core.errors import ParameterError
+
+            raise ParameterError(
+                f"WattAxleHardpoints.link_names = {self.link_names!r}: expected four "
+                "comma-separated names (three links, the Watt linkage)"
+            )
+        lens = np.linalg.norm(np.asarray(self.link_body) - np.asarray(self.link_axle), axis=1)
+        rods = np.linalg.norm(np.asarray(self.watt_body) - np.asarray(self.watt_end), axis=1)
+        if np.any(lens < 1e-3):
+            self._fail("link_axle", "links at least 1 mm long", float(lens.min()))
+        if np.any(rods < 1e-3):
+            self._fail("watt_body", "Watt rods at least 1 mm long", float(rods.min()))
+
+
+def watt_angle(q: Array, hp: WattAxleHardpoints) -> Array:
+    """Centre-link angle ψ [rad] of a Watt linkage for the axle pose ``q`` (closes rod 1).
+
+    The first rod's length fixes ψ in closed form: with the centre-link end
+    ``E1 = W + R(θ)(d_par + cos ψ d_perp + sin ψ a × d_perp)`` (``d = E1_0 − W_0`` split along and
+    normal to the pivot axis a), ``|E1 − B1|² = L1²`` reads ``A cos ψ + B sin ψ = C`` with
+    ``A = 2 P·U``, ``B = 2 P·V``, ``C = L1² − |P|² − |U|²`` (``P = W + R d_par − B1``,
+    ``U = R d_perp``, ``V = R a × d_perp``), so ``ψ = atan2(B, A) + s acos(C / √(A² + B²))``; the
+    branch s = ∓1 is the one with ψ = 0 in the design position.  Smooth away from the rod's
+    dead centre (rod 1 along the motion of its centre-link end is a singular design).
+    """
+    a0 = unit(jnp.asarray(hp.watt_axis, dtype=float))
+    w0 = hp.watt_pivot
+    c0 = _axle_ref(hp)
+    rot = rotation_from_vector(q[3:])
+    w = carrier_point(q, c0, w0)
+    d = hp.watt_end[0] - w0
+    d_par = jnp.dot(d, a0) * a0
+    d_perp = d - d_par
+    l1 = jnp.linalg.norm(hp.watt_end[0] - hp.watt_body[0])
+
+    def coeffs(rr: Array, ww: Array) -> tuple[Array, Array, Array]:
+        p = ww + rr @ d_par - hp.watt_body[0]
+        u = rr @ d_perp
+        v = rr @ jnp.cross(a0, d_perp)
+        return 2 * jnp.dot(p, u), 2 * jnp.dot(p, v), l1**2 - jnp.dot(p, p) - jnp.dot(u, u)
+
+    a_0, b_0, _ = coeffs(jnp.eye(3), w0)
+    s = -jnp.sign(jnp.arctan2(b_0, a_0))
+    a, b, c = coeffs(rot, w)
+    return jnp.arctan2(b, a) + s * jnp.arccos(jnp.clip(c / jnp.hypot(a, b), -1.0, 1.0))
+
+
+def watt_points(q: Array, hp: WattAxleHardpoints) -> tuple[Array, Array, Array]:
+    """Centre-link pivot and both ends [m] of the Watt linkage for the axle pose ``q``."""
+    a0 = unit(jnp.asarray(hp.watt_axis, dtype=float))
+    psi = watt_angle(q, hp)
+    rot = rotation_from_vector(q[3:])
+    turn = rotation_from_vector(psi * a0)
+    w = carrier_point(q, _axle_ref(hp), hp.watt_pivot)
+    e1 = w + rot @ turn @ (hp.watt_end[0] - hp.watt_pivot)
+    e2 = w + rot @ turn @ (hp.watt_end[1] - hp.watt_pivot)
+    return w, e1, e2
+
+
+def _watt_residual(q: Array, hp: WattAxleHardpoints, travel: Array, rack: Array) -> Array:
+    c0 = _axle_ref(hp)
+    pts = carrier_points(
+        q, c0, *[hp.link_axle[i] for i in range(3)], hp.wheel_center, hp.wheel_center * _MIRROR
+    )
+    rows = [_dist(pts[i], hp.link_body[i], hp.link_axle[i], hp.link_body[i]) for i in range(3)]
+    _, _, e2 = watt_points(q, hp)
+    rows.append(_dist(e2, hp.watt_body[1], hp.watt_end[1], hp.watt_body[1]))
+    rows.append(pts[3][2] - hp.wheel_center[2] - travel[0])
+    rows.append(pts[4][2] - hp.wheel_center[2] - travel[-1])
+    return jnp.stack(rows)
+
+
+WATT_AXLE = Mechanism(
+    name="solid_axle_watt",
+    constraint_names=("link_1", "link_2", "link_3", "watt", "travel_left", "travel_right"),
+    n_travel=2,
+    residual=_watt_residual,
+    reference=_axle_ref,
+    wheel_centre=lambda hp: hp.wheel_center,
+    spring=_solid_element("spring_body", "spring_axle"),
+    damper=_solid_element("damper_body", "damper_axle"),
+)
+
+
 SUSPENSION_TYPES: dict[str, type] = {
     "DoubleWishboneHardpoints": DoubleWishboneHardpoints,
     "McPhersonHardpoints": McPhersonHardpoints,
@@ -644,6 +778,7 @@ SUSPENSION_TYPES: dict[str, type] = {
     "ArmHardpoints": ArmHardpoints,
     "TwistBeamHardpoints": TwistBeamHardpoints,
     "SolidAxleHardpoints": SolidAxleHardpoints,
+    "WattAxleHardpoints": WattAxleHardpoints,
 }
 """Hardpoint classes by name (the ``type`` key of hardpoint files)."""
 
@@ -662,6 +797,8 @@ def mechanism_for(hp: Any) -> Mechanism:
         return TWIST_BEAM
     if isinstance(hp, SolidAxleHardpoints):
         return SOLID_AXLE
+    if isinstance(hp, WattAxleHardpoints):
+        return WATT_AXLE
     from vehdyn.core.errors import ParameterError
 
     raise ParameterError(f"mechanism_for: {type(hp).__name__} is not a hardpoint set")

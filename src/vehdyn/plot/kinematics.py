@@ -20,7 +20,9 @@ from vehdyn.kinematics.suspensions import (
     MultiLinkHardpoints,
     SolidAxleHardpoints,
     TwistBeamHardpoints,
+    WattAxleHardpoints,
     mechanism_for,
+    watt_points,
 )
 from vehdyn.plot.style import pyplot
 
@@ -133,6 +135,20 @@ def linkage_segments(hp: Any, q: Any) -> list[tuple[str, np.ndarray, np.ndarray]
             segs.append((f"link {i + 1}", np.asarray(hp.link_body)[i], pts[i]))
             segs.append(("axle", pts[i], np.array([pts[i][0], 0.0, pts[i][2]])))
         segs.append(("axle", pts[4], pts[5]))
+    elif isinstance(hp, WattAxleHardpoints):
+        mir = np.array([1.0, -1.0, 1.0])
+        pts = cp(*np.asarray(hp.link_axle), hp.wheel_center, np.asarray(hp.wheel_center) * mir)
+        for i in range(3):
+            segs.append((f"link {i + 1}", np.asarray(hp.link_body)[i], pts[i]))
+            segs.append(("axle", pts[i], np.array([pts[i][0], 0.0, pts[i][2]])))
+        segs.append(("axle", pts[3], pts[4]))
+        w, e1, e2 = (np.asarray(v) for v in watt_points(jnp.asarray(q), hp))
+        segs += [
+            ("Watt centre link", e1, e2),
+            ("Watt rod", np.asarray(hp.watt_body)[0], e1),
+            ("Watt rod", np.asarray(hp.watt_body)[1], e2),
+            ("axle", w, np.array([pts[3][0], 0.0, pts[3][2]])),
+        ]
     if mech.spring is not None:
         top, low = mech.spring(jnp.asarray(q), hp)
         segs.append(("spring", np.asarray(top), np.asarray(low)))
