@@ -24,6 +24,8 @@ twist beam          documented approximation: the arm turns about the axis throu
                     bushings (parallel travel); beam elasticity is not modelled
 solid axle          rigid axle body guided by four ball-jointed links (e.g. two lower trailing
                     links and an upper A-frame, or three links and a Panhard rod) (Fig. 1.2)
+solid axle, Watt    three links and a Watt linkage: centre link on the axle, its angle from the
+                    first rod in closed form (:func:`watt_angle`), the second rod (1)
 ==================  ============================================================================
 """
 
