@@ -10,10 +10,10 @@ from vehdyn.core.errors import ParameterError
 from vehdyn.io.config import load_preset
 
 V0 = 100 / 3.6
-# N m total: 5000 N m over-brakes the front axle on the dry road (panic stop); on the wet road
-# half of it still over-brakes the front axle by 40 % (with the full 5000 N m the slow release
-# cannot keep up and the wheels lock: reported in docs/pitch.md)
-M_DEMAND = {1.0: 5000.0, 0.5: 2500.0}
+# N m total, the same panic demand on every road: it over-brakes the front axle on the dry road
+# by ~30 % and the wheels of both axles on wet and icy roads many times over
+M_DEMAND = 5000.0
+MUS = (1.0, 0.5, 0.1)
 
 
 @pytest.fixture(scope="module")
@@ -29,35 +29,85 @@ def test_eqs_3_35_3_36():
 
 
 def test_valve_logic(abs_p):
-    dv = -5.0
-    vm = lambda s, a, v=20.0: float(cabs.valve_mode(s, a, v, dv, abs_p))  # noqa: E731
-    assert vm(-0.01, -5.0) == 1.0  # rolling: increase
-    assert vm(-0.01, -20.0) == -1.0  # wheel decelerates beyond a_dec, Eq. (3.36): decrease
-    assert vm(-0.10, -5.0) == -1.0  # slip beyond s_dec: decrease
-    assert vm(-0.05, -5.0) == 0.0  # in the slip band, as fast as the reference: hold
-    assert vm(-0.05, -7.0) == -1.0  # in the band but sinking deeper: decrease
-    assert vm(-0.01, 15.0) == 0.0  # strongly re-accelerating: hold
+    dv = -5.0  # reference slope [m/s^2]
+    a_mu = float(abs_p.a_max)  # dry-road friction estimate: thresholds s_hold, s_dec
+
+    def vm(s, a, v=20.0, a_mu=a_mu):
+        return float(cabs.valve_mode(s, a, v, dv, a_mu, abs_p))
+
+    a_dec = float(abs_p.a_dec)
+    assert vm(-0.01, -5.0) == 1.0  # rolling with the reference: increase
+    assert vm(-0.01, dv - a_dec - 1.0) == 0.0  # -a crossed, small slip: hold
+    assert vm(-0.11, dv - a_dec - 1.0) == -1.0  # -a crossed beyond the hold slip: decrease
+    assert vm(-0.11, -5.0) == 0.0  # beyond the hold slip, with the reference: hold
+    assert vm(-0.15, -5.0) == -1.0  # beyond the decrease slip: decrease ...
+    assert vm(-0.15, dv + float(abs_p.a_acc) + 1.0) == 0.0  # ... until it re-accelerates (+a)
+    assert vm(-0.01, dv + float(abs_p.a_acc) + 1.0) == 0.0  # +a: hold
+    # on ice (friction estimate 1 m/s^2) the thresholds shrink with it: 5 % slip is deep
+    assert vm(-0.05, -5.0, a_mu=1.0) == -1.0
     assert vm(-0.5, -50.0, v=1.0) == 1.0  # below v_min: no control
-    assert float(cabs.valve_mode(-0.5, -50.0, 20.0, dv, abs_p.replace(enabled=False))) == 1.0
+    off = abs_p.replace(enabled=False)
+    assert float(cabs.valve_mode(-0.5, -50.0, 20.0, dv, a_mu, off)) == 1.0
+
+
+def test_slip_thresholds(abs_p):
+    s_h, s_d = (float(x) for x in cabs.slip_thresholds(float(abs_p.a_max), abs_p))
+    assert (s_h, s_d) == pytest.approx((float(abs_p.s_hold), float(abs_p.s_dec)))
+    s_h, s_d = (float(x) for x in cabs.slip_thresholds(0.1 * float(abs_p.a_max), abs_p))
+    assert s_h == pytest.approx(
+        0.1 * float(abs_p.s_hold)
+    )  # scaled with the estimate (TMeasy s_M ~ mu)
+    assert s_d / s_h == pytest.approx(float(abs_p.s_dec) / float(abs_p.s_hold))
+    s_h, _ = cabs.slip_thresholds(0.0, abs_p)
+    assert float(s_h) == pytest.approx(float(abs_p.s_min))  # floor
 
 
 def test_brake_torque_rates(abs_p):
-    r = lambda mode, M, D: float(cabs.brake_torque_rate(mode, M, D, abs_p))  # noqa: E731
-    assert r(1.0, 0.0, 3000.0) == pytest.approx(float(abs_p.rate_inc))  # rate-limited rise
+    a_max = float(abs_p.a_max)
+
+    def r(mode, M, D, cycle=0.0, a_mu=a_max):
+        return float(cabs.brake_torque_rate(mode, M, D, cycle, a_mu, abs_p))
+
+    assert r(1.0, 0.0, 3000.0) == pytest.approx(float(abs_p.rate_inc))  # first build-up
+    assert r(1.0, 0.0, 3000.0, cycle=1.0) == pytest.approx(float(abs_p.rate_pulse))  # pulsed
+    assert r(1.0, 0.0, 3000.0, 1.0, 0.1 * a_max) == pytest.approx(0.1 * float(abs_p.rate_pulse))
     assert r(1.0, 2999.0, 3000.0) == pytest.approx(1.0 / 0.02)  # follows the demand, no overshoot
     assert r(0.0, 1000.0, 3000.0) == 0.0  # hold
     assert r(-1.0, 1000.0, 3000.0) == pytest.approx(-float(abs_p.rate_dec))
     assert -r(-1.0, 1000.0, 3000.0) < r(1.0, 0.0, 3000.0)  # decrement slower than increment
     assert r(1.0, 2000.0, 500.0) < -float(abs_p.rate_dec)  # driver releases: fast
     assert r(-1.0, 1.0, 3000.0) >= -1.0 / 0.02  # soft floor at zero torque
+    assert float(cabs.cycle_rate(0.0, -1.0, abs_p)) == pytest.approx(1.0 / float(abs_p.tau_c))
+    assert float(cabs.cycle_rate(0.0, 0.0, abs_p)) == 0.0
 
 
 def test_reference_speed(abs_p):
-    # follows the fastest wheel up, falls at most with a_ref
-    assert float(cabs.reference_speed_rate(20.0, np.array([20.5, 19.0]), abs_p)) > 0
-    fall = float(cabs.reference_speed_rate(20.0, np.array([5.0, 4.0]), abs_p))
-    assert fall == pytest.approx(-float(abs_p.a_ref))
+    # follows the fastest wheel up, falls at most with the deceleration estimate
+    assert float(cabs.reference_speed_rate(20.0, np.array([20.5, 19.0]), 9.0, abs_p)) > 0
+    for a_est in (9.0, 1.0):
+        fall = float(cabs.reference_speed_rate(20.0, np.array([5.0, 4.0]), a_est, abs_p))
+        bound = a_est * (1 + float(abs_p.a_margin)) + float(abs_p.a_min)
+        assert fall == pytest.approx(-bound)
     np.testing.assert_allclose(cabs.reference_slip(18.0, 20.0), -0.1)
+
+
+def test_torque_balance_deceleration():
+    # closed form: two axles, 1000 + 500 N m, wheels decelerating 10 m/s^2 (Theta 2.4, r 0.3):
+    # road forces (1000 - 80) / 0.3 and (500 - 80) / 0.3, over 1360 kg
+    a = cabs.torque_balance_deceleration(
+        np.array([1000.0, 500.0]), np.array([-10.0, -10.0]), np.array([2.4, 2.4]), 0.3, 1360.0
+    )
+    np.testing.assert_allclose(a, (920.0 + 420.0) / 0.3 / 1360.0, rtol=1e-12)
+
+
+def test_friction_estimate(abs_p):
+    tau_a, tau_mu = float(abs_p.tau_a), float(abs_p.tau_mu)
+    fe = lambda a_obs, mode: float(cabs.friction_estimate_rate(5.0, a_obs, np.array(mode), abs_p))  # noqa: E731
+    assert fe(8.0, [1.0, 1.0]) == pytest.approx(3.0 / tau_a)  # more friction proven: rise
+    assert fe(2.0, [1.0, 0.0]) == 0.0  # gentle braking, stable wheels: keep
+    assert fe(2.0, [1.0, -1.0]) == pytest.approx(-3.0 / tau_mu)  # a wheel released: fall
+    de = float(cabs.deceleration_estimate_rate(5.0, 50.0, abs_p))  # clipped to a_max
+    assert de == pytest.approx((float(abs_p.a_max) - 5.0) / tau_a)
 
 
 def test_abs_parameter_validation(abs_p):
@@ -74,11 +124,12 @@ def test_abs_parameter_validation(abs_p):
 # ------------------------------------------------------------------ braking runs
 @pytest.fixture(scope="module")
 def runs(car, car_eq, abs_p):
+    """The three roads with the ABS and the dry road without, the same demand, one t_end (one
+    compilation): 30 s covers the stop on ice (mean deceleration ~0.98 m/s^2: 28.5 s)."""
     out = {}
-    for mu, enabled in ((1.0, True), (1.0, False), (0.5, True)):
+    for mu, enabled in [(mu, True) for mu in MUS] + [(1.0, False)]:
         p = cabs.AbsBrakingParams(vehicle=car.replace(mu=mu), abs=abs_p.replace(enabled=enabled))
-        # one t_end for all runs: one compilation
-        out[mu, enabled] = cabs.braking_test(p, v0=V0, M_B=M_DEMAND[mu], t_end=8.0, eq=car_eq)
+        out[mu, enabled] = cabs.braking_test(p, v0=V0, M_B=M_DEMAND, t_end=30.0, eq=car_eq)
     return out
 
 
@@ -92,29 +143,54 @@ def test_stopping_distance_bound(runs):
         assert m["x_stop"] >= m["x_bound"], (mu, enabled, m)
 
 
-def test_abs_on_dry_road(runs):
-    _, m = runs[1.0, True]
-    _, m_off = runs[1.0, False]
-    # within 15 % of the ideal stopping distance (issue 7), never a locked wheel above v_min
-    assert m["x_stop"] <= 1.15 * m["x_bound"]
-    assert m["locked_share"] == 0.0
-    # the brake slip stays on the stable side of the force peak on average
+@pytest.mark.parametrize("mu", MUS)
+def test_abs_never_locks(runs, mu):
+    """No wheel below 5 % of the vehicle speed while the vehicle is faster than v_min."""
+    assert runs[mu, True][1]["locked_share"] == 0.0
+
+
+# measured 1.103 (dry), 1.029 (wet), 1.012 (ice); the limits: the issue's 15 % on the dry road,
+# 5 % on the others (a margin of about 2 % over the measured values for tuning changes)
+STOP_LIMIT = {1.0: 1.15, 0.5: 1.05, 0.1: 1.05}
+
+
+@pytest.mark.parametrize("mu", MUS)
+def test_abs_stopping_distance(runs, mu):
+    m = runs[mu, True][1]
+    assert m["x_stop"] <= STOP_LIMIT[mu] * m["x_bound"]
+
+
+@pytest.mark.parametrize(
+    "mu",
+    [
+        1.0,
+        0.5,
+        pytest.param(
+            0.1,
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="on ice the mean brake slip is -0.018/-0.019 against the peak slip "
+                "-0.015: the reference speed drifts ~1 % below the vehicle (docs/pitch.md)",
+            ),
+        ),
+    ],
+)
+def test_abs_slip_below_peak(runs, mu):
+    """The mean brake slip of both axles stays on the stable side of the force peak."""
+    m = runs[mu, True][1]
     assert m["kappa_peak"] < m["kappa1_mean"] < 0
     assert m["kappa_peak"] < m["kappa2_mean"] < 0
+
+
+def test_without_abs_wheels_lock(runs):
+    _, m = runs[1.0, True]
+    _, m_off = runs[1.0, False]
     # without ABS the over-braked wheels lock and the car needs longer
     assert m_off["locked_share"] > 0.5
     assert m_off["x_stop"] > m["x_stop"]
 
 
-def test_abs_on_wet_road(runs):
-    _, m = runs[0.5, True]
-    assert m["locked_share"] == 0.0
-    assert m["x_stop"] <= 1.15 * m["x_bound"]
-    # rear axle (lighter braked) below the peak slip on average; the front axle exceeds it on
-    # this road with the fixed, dry-tuned slip band (reported in docs/pitch.md)
-    assert m["kappa_peak"] < m["kappa2_mean"] < 0
-
-
 def test_brake_pitch_with_abs(runs):
     # nose-down pitch while braking; larger on the dry road (larger deceleration)
-    assert runs[1.0, True][1]["beta_max"] > runs[0.5, True][1]["beta_max"] > 0
+    b = [runs[mu, True][1]["beta_max"] for mu in MUS]
+    assert b[0] > b[1] > b[2] > 0

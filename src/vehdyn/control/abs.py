@@ -4,35 +4,47 @@ The reusable ABS law (pure JAX, vectorised over any number of wheels)
 ---------------------------------------------------------------------
 * Rolling condition, Eq. (3.35): ``r_D dOmega/dt = xdd`` (:func:`rolling_wheel_acceleration`);
   with ``|xdd| <= mu g`` (Eq. (3.17)) the wheel deceleration of a wheel that does not lock is
-  bounded by Eq. (3.36), ``|dOmega/dt| <= |xdd| / r_D`` (:func:`wheel_deceleration_limit`).  A
-  wheel decelerating faster than ``a_dec / r_D`` (``a_dec`` a design value of ``mu g`` on a dry
-  road, with margin) is about to lock.
-* The slip as second control variable: a reference speed is estimated from the wheel speeds
-  (:func:`reference_speed_rate`: it follows the fastest wheel, but never falls faster than a
-  plausible vehicle deceleration ``a_ref``), the slip of every wheel is computed against it
-  (:func:`reference_slip`).
-* Three-way valve (:func:`valve_mode`): *decrease* when a wheel decelerates faster than
-  ``a_dec`` or its slip exceeds ``s_dec`` (or, already beyond ``s_hold``, it still decelerates
-  faster than the reference speed by ``a_slip``); *hold* while the slip lies beyond ``s_hold`` or the
-  wheel re-accelerates faster than ``a_acc`` (it is recovering); *increase* otherwise.  Below the
-  limit speed ``v_min`` no control occurs (the reference speed is too imprecise there) and the
-  pressure follows the driver.
-* Brake torque (pressure) build-up (:func:`brake_torque_rate`): increase at most with
-  ``rate_inc``, decrease with ``rate_dec`` -- slower than the increase, as the notes require "to
-  prevent vibrations" -- never above the driver's demand and never below zero.
+  bounded by Eq. (3.36), ``|dOmega/dt| <= |xdd| / r_D`` (:func:`wheel_deceleration_limit`).
+* Deceleration estimate (choice): the notes say that ``mu`` is unknown, so ``|xdd|`` is
+  observed.  The ECU knows the brake torque it sets and measures the wheel acceleration; the spin
+  equation of each wheel then gives its road force, their sum over the vehicle mass the vehicle
+  deceleration (:func:`torque_balance_deceleration`, filtered with ``tau_a`` into ``a_est``).  A
+  peak hold ``a_mu`` of it (:func:`friction_estimate_rate`) estimates ``mu g``: it rises with any
+  larger deceleration and falls only while a wheel is released (the road force is then at its
+  limit), so gentle braking does not lower it.
+* Reference speed (:func:`reference_speed_rate`): follows the fastest wheel, but falls at most
+  with ``a_est`` (plus an optional margin, :func:`reference_deceleration_bound`), so on ice it
+  falls at about 1 m/s^2 even when all wheels run into slip together -- the case the notes name
+  ("all wheels lock simultaneously ... on icy roads").  Slips against it: :func:`reference_slip`.
+* Three-way valve (:func:`valve_mode`): primary trigger ``-a``, Eq. (3.36) with the observed
+  deceleration instead of ``mu g``: a wheel decelerating faster than the reference by ``a_dec``
+  is held, and released once its slip also exceeds the hold threshold; secondary trigger the
+  slip, with thresholds scaled to the friction estimate (:func:`slip_thresholds`, the peak slip
+  of the tire falls with ``mu``): beyond ``s_dec`` released until the wheel re-accelerates by
+  ``+a`` (``a_acc``), beyond ``s_hold`` held; a wheel re-accelerating faster than ``+a`` is held;
+  otherwise increase.  Below the limit speed ``v_min`` no control occurs (the reference speed is
+  too imprecise there) and the pressure follows the driver.
+* Brake torque (pressure) (:func:`brake_torque_rate`): the first build-up rises with
+  ``rate_inc``; after the first release (cycle flag, :func:`cycle_rate`) the build-up runs in
+  pulses, modelled by their mean rate ``rate_pulse a_mu / a_max``; the decrease ``rate_dec`` is
+  slower than the increase ``rate_inc``, as the notes require "to prevent vibrations"; never
+  above the driver's demand and never below zero.
 
 The wheel angular accelerations are those of the model (an ideal differentiation of the measured
-wheel speeds); sensor noise and valve dead times are left out.  ``valve_mode`` returns
+wheel speeds), the ECU knows the vehicle mass, wheel inertias and radius exactly, and sensor
+noise, brake-factor errors and valve dead times are left out; with those, the reference slope
+would need a margin (``a_margin``) and the estimates more filtering.  ``valve_mode`` returns
 ``-1 / 0 / +1`` (decrease / hold / increase) so that it can be logged.
 
 Braking with the pitch model
 ----------------------------
 :data:`MODEL` (``pitch_plane_abs``) closes the loop around :mod:`vehdyn.models.pitch_plane`:
-states are the 14 states of the pitch model, the two axle brake torques ``M_B1``, ``M_B2`` and the
-reference speed ``v_ref``; the input is the driver's total brake torque demand ``M_B``, split
-with the fixed distribution ``nu`` (front share).  With ``AbsParams.enabled = False`` the same
-brake hydraulics act without control (wheels may lock).  :func:`braking_test` runs a straight
-stop and returns the figures of merit.
+states are the 14 states of the pitch model, the two axle brake torques ``M_Bc1``, ``M_Bc2``,
+the reference speed ``v_ref``, the estimates ``a_est`` and ``a_mu`` and the two cycle flags
+``c_1``, ``c_2``; the input is the driver's total brake torque demand ``M_B``, split with the
+fixed distribution ``nu`` (front share).  With ``AbsParams.enabled = False`` the same brake
+hydraulics act without control (wheels may lock).  :func:`braking_test` runs a straight stop
+and returns the figures of merit.
 """
 
 from __future__ import annotations
@@ -56,10 +68,16 @@ __all__ = [
     "AbsParams",
     "brake_torque_rate",
     "braking_test",
+    "cycle_rate",
+    "deceleration_estimate_rate",
+    "friction_estimate_rate",
     "initial_state",
+    "reference_deceleration_bound",
     "reference_slip",
     "reference_speed_rate",
     "rolling_wheel_acceleration",
+    "slip_thresholds",
+    "torque_balance_deceleration",
     "valve_mode",
     "wheel_deceleration_limit",
 ]
@@ -73,25 +91,45 @@ class AbsParams(ParamsBase):
         "", "ABS active (False: the brake torque follows the driver)", static=True
     )
     nu: float = param("-", "front share of the brake torque (fixed distribution)", ge=0, le=1)
-    s_hold: float = param("-", "slip magnitude beyond which the pressure is held", gt=0, lt=1)
-    s_dec: float = param("-", "slip magnitude beyond which the pressure is decreased", gt=0, lt=1)
     a_dec: float = param(
-        "m/s^2", "wheel deceleration r_D |dOmega/dt| that triggers a decrease, Eq. (3.36)", gt=0
+        "m/s^2",
+        "wheel deceleration -r_D dOmega/dt beyond the reference's that ends a build-up (-a)",
+        gt=0,
     )
-    a_acc: float = param("m/s^2", "wheel re-acceleration above which the pressure is held", gt=0)
-    rate_inc: float = param("N m/s", "brake torque increase rate (per axle)", gt=0)
+    a_acc: float = param(
+        "m/s^2", "wheel re-acceleration r_D dOmega/dt that holds the pressure (+a)", gt=0
+    )
+    s_hold: float = param("-", "slip beyond which the pressure is held, at a_max", gt=0, lt=1)
+    s_dec: float = param(
+        "-", "slip beyond which a decelerating wheel is released, at a_max", gt=0, lt=1
+    )
+    s_min: float = param(
+        "-", "smallest slip threshold (adapted thresholds never fall below)", gt=0, lt=1
+    )
+    rate_inc: float = param("N m/s", "brake torque increase rate, first build-up (per axle)", gt=0)
+    rate_pulse: float = param(
+        "N m/s", "mean build-up rate of the pulsed increase after a control cycle, at a_max", gt=0
+    )
     rate_dec: float = param("N m/s", "brake torque decrease rate (per axle)", gt=0)
     tau_b: float = param("s", "time constant of the brake torque following the demand", gt=0)
     v_min: float = param("m/s", "limit speed below which no control occurs", gt=0)
-    a_ref: float = param("m/s^2", "largest deceleration of the reference speed", gt=0)
+    a_max: float = param("m/s^2", "largest plausible vehicle deceleration (dry road)", gt=0)
+    a_min: float = param("m/s^2", "smallest deceleration bound of the reference speed", gt=0)
+    a_margin: float = param("-", "relative margin of the reference slope over the estimate", ge=0)
     tau_ref: float = param("s", "time constant of the reference speed following the wheels", gt=0)
-    a_slip: float = param(
-        "m/s^2", "wheel deceleration beyond the reference's that ends a hold", gt=0
+    tau_a: float = param("s", "time constant of the deceleration estimate in hold phases", gt=0)
+    tau_c: float = param("s", "time constant of the control-cycle flag", gt=0)
+    tau_mu: float = param(
+        "s", "time constant of the friction estimate's decay (it rises with tau_a)", gt=0
     )
 
     def _validate(self) -> None:
         if not self.s_dec > self.s_hold:
             self._fail("s_dec", f"> s_hold = {float(self.s_hold):g}")
+        if not self.s_min <= self.s_hold:
+            self._fail("s_min", f"<= s_hold = {float(self.s_hold):g}")
+        if not self.a_min < self.a_max:
+            self._fail("a_min", f"< a_max = {float(self.a_max):g}")
         if not self.rate_dec < self.rate_inc:
             self._fail(
                 "rate_dec",
@@ -111,14 +149,20 @@ def wheel_deceleration_limit(mu: Any, r_D: Any, g: float = G_NOTES) -> Any:
     return mu * g / r_D
 
 
-def reference_speed_rate(v_ref: Any, v_wheels: Any, p: AbsParams) -> Any:
+def reference_deceleration_bound(a_est: Any, p: AbsParams) -> Any:
+    """Largest deceleration [m/s^2] of the reference speed: the estimate ``a_est`` with the
+    relative margin ``a_margin``, limited to ``[a_min, a_max]``."""
+    return jnp.minimum(a_est * (1.0 + p.a_margin) + p.a_min, p.a_max)
+
+
+def reference_speed_rate(v_ref: Any, v_wheels: Any, a_est: Any, p: AbsParams) -> Any:
     """``dv_ref/dt`` [m/s^2]: follow the fastest wheel speed ``max r_D Omega_i`` with the time
-    constant ``tau_ref``, but fall at most with ``a_ref`` (wheels in slip are slower than the
-    vehicle; a plausible largest vehicle deceleration bounds the estimate).  On low friction the
-    estimate falls faster than the vehicle, the slips are under-estimated and the wheels may lock
-    -- the problem the notes describe for icy roads."""
+    constant ``tau_ref``, but fall at most with :func:`reference_deceleration_bound` (wheels in
+    slip are slower than the vehicle; the vehicle cannot decelerate much faster than observed in
+    the last stable phases, so on ice the reference falls slowly even when all wheels run into
+    slip together -- the case the notes name)."""
     v_max = jnp.max(jnp.atleast_1d(v_wheels))
-    return jnp.maximum((v_max - v_ref) / p.tau_ref, -p.a_ref)
+    return jnp.maximum((v_max - v_ref) / p.tau_ref, -reference_deceleration_bound(a_est, p))
 
 
 def reference_slip(v_wheel: Any, v_ref: Any) -> Any:
@@ -127,37 +171,97 @@ def reference_slip(v_wheel: Any, v_ref: Any) -> Any:
     return (v_wheel - v_ref) / jnp.maximum(v_ref, 0.1)
 
 
-def valve_mode(slip: Any, a_wheel: Any, v_ref: Any, dv_ref: Any, p: AbsParams) -> Any:
-    """Valve position per wheel: -1 decrease, 0 hold, +1 increase (module docstring).
+def slip_thresholds(a_est: Any, p: AbsParams) -> tuple[Any, Any]:
+    """Hold and decrease slip thresholds [-] adapted to the deceleration estimate: ``s_hold`` and
+    ``s_dec`` hold at ``a_est = a_max`` (dry road) and scale with ``a_est / a_max`` (the slip of
+    the force peak falls with the friction, TMeasy ``s_M ~ mu``), never below ``s_min`` and
+    ``s_min s_dec / s_hold``."""
+    scale = jnp.clip(a_est / p.a_max, 0.0, 1.0)
+    s_h = jnp.maximum(p.s_hold * scale, p.s_min)
+    return s_h, s_h * (p.s_dec / p.s_hold)
+
+
+def valve_mode(slip: Any, a_wheel: Any, v_ref: Any, dv_ref: Any, a_est: Any, p: AbsParams) -> Any:
+    """Valve position per wheel: -1 decrease, 0 hold, +1 increase.
 
     ``slip`` from :func:`reference_slip`, ``a_wheel = r_D dOmega/dt`` [m/s^2] the measured wheel
     (circumferential) acceleration, ``v_ref`` [m/s] and ``dv_ref`` [m/s^2] the reference speed and
-    its slope.  A wheel beyond ``s_hold`` that still decelerates faster than the reference by
-    ``a_slip`` is running into deeper slip (the held torque exceeds what the road takes, typical
-    on ice, where the wheel deceleration stays below the dry-road threshold ``a_dec``): decrease.
-    Below ``v_min`` or with the ABS disabled the valve stays open (+1).
+    its slope, ``a_est`` [m/s^2] the deceleration estimate.
+
+    * Primary trigger, the wheel deceleration threshold ``-a``: Eq. (3.36) with the unknown
+      ``mu g`` replaced by the observed vehicle deceleration, a wheel decelerating faster than the
+      reference by more than ``a_dec`` (``a_wheel - dv_ref < -a_dec``) is about to lock: *hold*,
+      and *decrease* once its slip also exceeds the hold threshold.
+    * Secondary trigger, the slip (:func:`slip_thresholds`): beyond the decrease threshold a wheel
+      that still decelerates faster than the reference is released (a slowly sinking wheel, e.g.
+      on ice), beyond the hold threshold the pressure is held.
+    * ``+a``: a wheel re-accelerating faster than the reference by ``a_acc`` is recovering: hold.
+    * Otherwise *increase*.  Below ``v_min`` or with the ABS disabled the valve stays open (+1).
     """
-    sinking = (slip < -p.s_hold) & (a_wheel < dv_ref - p.a_slip)
-    dec = (a_wheel < -p.a_dec) | (slip < -p.s_dec) | sinking
-    hold = (slip < -p.s_hold) | (a_wheel > p.a_acc)
+    s_h, s_d = slip_thresholds(a_est, p)
+    rel = a_wheel - dv_ref
+    unstable = rel < -p.a_dec
+    dec = (unstable & (slip < -s_h)) | ((slip < -s_d) & (rel < p.a_acc))
+    hold = unstable | (slip < -s_h) | (rel > p.a_acc)
     mode = jnp.where(dec, -1.0, jnp.where(hold, 0.0, 1.0))
     active = (v_ref > p.v_min) & p.enabled
     return jnp.where(active, mode, 1.0)
 
 
-def brake_torque_rate(mode: Any, M_B: Any, demand: Any, p: AbsParams) -> Any:
+def torque_balance_deceleration(M_B: Any, a_wheel: Any, Theta: Any, r_D: Any, m: Any) -> Any:
+    """Vehicle deceleration [m/s^2] seen by the brakes: the spin equation of every turning wheel,
+    ``Theta dOmega/dt = -M_B - r_D F_x``, gives the braking force ``-F_x = (M_B + Theta
+    a_wheel / r_D) / r_D`` from the brake torque the ECU sets and the measured wheel
+    acceleration ``a_wheel = r_D dOmega/dt``; summed over the wheels and divided by the vehicle
+    mass ``m`` [kg] (``Theta`` [kg m^2] the spin inertia of each wheel (axle))."""
+    force = (M_B + Theta * a_wheel / r_D) / r_D
+    return jnp.sum(force) / m
+
+
+def deceleration_estimate_rate(a_est: Any, a_obs: Any, p: AbsParams) -> Any:
+    """``da_est/dt`` [m/s^3]: the estimate follows the observed deceleration ``a_obs``
+    (:func:`torque_balance_deceleration`, clipped to ``[a_min, a_max]``) with ``tau_a``."""
+    return (jnp.clip(a_obs, p.a_min, p.a_max) - a_est) / p.tau_a
+
+
+def friction_estimate_rate(a_mu: Any, a_obs: Any, mode: Any, p: AbsParams) -> Any:
+    """``da_mu/dt`` [m/s^3] of the friction estimate ``a_mu`` ~ ``mu g`` (the deceleration the
+    road allows).  A larger observed deceleration ``a_obs`` proves more friction: ``a_mu`` rises
+    to it with ``tau_a``.  A smaller one says nothing while the wheels are stable (the driver
+    may brake gently); only while a wheel is released (``mode = -1``: it has passed the force
+    peak, the road force is at its limit) does ``a_mu`` fall to ``a_obs``, with ``tau_mu``."""
+    a = jnp.clip(a_obs, p.a_min, p.a_max)
+    released = jnp.any(jnp.atleast_1d(mode) < -0.5)
+    return jnp.where(
+        a > a_mu, (a - a_mu) / p.tau_a, jnp.where(released, (a - a_mu) / p.tau_mu, 0.0)
+    )
+
+
+def brake_torque_rate(
+    mode: Any, M_B: Any, demand: Any, cycle: Any, a_est: Any, p: AbsParams
+) -> Any:
     """``dM_B/dt`` [N m/s] of the brake torque for a valve ``mode`` (-1, 0, +1).
 
     The torque follows the driver's ``demand`` with the time constant ``tau_b``, rising at most
-    with ``rate_inc``; *hold* stops any rise, *decrease* lowers it with ``rate_dec``; it never
-    exceeds the demand (released quickly) and never drops below zero.
+    with ``rate_inc`` in the first build-up and, once the wheel has been through a control cycle
+    (``cycle`` -> 1), with the mean rate of the pulsed build-up ``rate_pulse a_est / a_max``
+    (hold/increase pulses, their mean rate scaled to the road); *hold* stops any rise,
+    *decrease* lowers it with ``rate_dec`` -- slower than the increase, as the notes require "to
+    prevent vibrations"; it never exceeds the demand (released quickly) and never drops below zero.
     """
+    up = (1.0 - cycle) * p.rate_inc + cycle * p.rate_pulse * jnp.clip(a_est / p.a_max, 0.0, 1.0)
     follow = (demand - M_B) / p.tau_b
-    inc = jnp.minimum(follow, p.rate_inc)
+    inc = jnp.minimum(follow, up)
     hold = jnp.minimum(follow, 0.0)
     dec = jnp.minimum(follow, -p.rate_dec)
     rate = jnp.where(mode > 0.5, inc, jnp.where(mode < -0.5, dec, hold))
     return jnp.maximum(rate, -M_B / p.tau_b)  # soft floor at zero torque
+
+
+def cycle_rate(cycle: Any, mode: Any, p: AbsParams) -> Any:
+    """``dc/dt`` [1/s] of the control-cycle flag (0 before the first release, 1 after): rises with
+    the time constant ``tau_c`` while the valve decreases."""
+    return jnp.where(mode < -0.5, (1.0 - cycle) / p.tau_c, 0.0)
 
 
 # --------------------------------------------------------------------------- closed loop
@@ -176,6 +280,10 @@ STATES = SignalLayout.of(
     ("M_Bc1", "N m", "front brake torque (axle) set by the hydraulics"),
     ("M_Bc2", "N m", "rear brake torque (axle) set by the hydraulics"),
     ("v_ref", "m/s", "ABS reference speed"),
+    ("a_est", "m/s^2", "ABS estimate of the vehicle deceleration"),
+    ("a_mu", "m/s^2", "ABS friction estimate (largest recent deceleration)"),
+    ("c_1", "-", "front control-cycle flag (0 before the first release, 1 after)"),
+    ("c_2", "-", "rear control-cycle flag"),
 )
 INPUTS = SignalLayout.of("AbsBrakingInput", ("M_B", "N m", "driver's total brake torque demand"))
 OUTPUTS = SignalLayout.of(
@@ -187,28 +295,38 @@ OUTPUTS = SignalLayout.of(
     ("mode_2", "-", "rear valve"),
     ("s_ref1", "-", "front slip against the reference speed"),
     ("s_ref2", "-", "rear slip against the reference speed"),
+    ("a_bound", "m/s^2", "largest deceleration of the reference speed"),
 )
 
 
 def _loop(x: Any, u: Any, p: AbsBrakingParams) -> tuple[Any, Any, dict[str, Any]]:
-    xv, M_B1, M_B2, v_ref = x[:_N], x[_N], x[_N + 1], x[_N + 2]
+    s = STATES.unpack(x)
+    xv = x[:_N]
     veh, ab = p.vehicle, p.abs
-    u_v = pp.INPUTS.pack(M_A1=0.0, M_A2=0.0, M_B1=M_B1, M_B2=M_B2)
+    u_v = pp.INPUTS.pack(M_A1=0.0, M_A2=0.0, M_B1=s.M_Bc1, M_B2=s.M_Bc2)
     zdot, f = pp.dynamics(xv, u_v, veh)
     sv = pp.STATES.unpack(xv)
     R = veh.R
     # wheel-speed sensors see the wheel rotation relative to the wheel body
     v_w = jnp.stack([R * sv.phid_R1, R * sv.phid_R2])
     a_w = R * jnp.stack([zdot[4], zdot[6]])
-    slip = reference_slip(v_w, v_ref)
-    dv_ref = reference_speed_rate(v_ref, v_w, ab)
-    mode = valve_mode(slip, a_w, v_ref, dv_ref, ab)
+    slip = reference_slip(v_w, s.v_ref)
+    dv_ref = reference_speed_rate(s.v_ref, v_w, s.a_est, ab)
+    mode = valve_mode(slip, a_w, s.v_ref, dv_ref, s.a_mu, ab)
+    m_veh = veh.m_A + veh.m_RK1 + veh.m_R1 + veh.m_RK2 + veh.m_R2
+    Theta = jnp.stack([veh.Theta_R1, veh.Theta_R2])
+    a_obs = torque_balance_deceleration(jnp.stack([s.M_Bc1, s.M_Bc2]), a_w, Theta, R, m_veh)
+    da = deceleration_estimate_rate(s.a_est, a_obs, ab)
+    dmu = friction_estimate_rate(s.a_mu, a_obs, mode, ab)
+    cyc = jnp.stack([s.c_1, s.c_2])
     demand = INPUTS.unpack(u).M_B
     D = jnp.stack([ab.nu * demand, (1.0 - ab.nu) * demand])
-    M = jnp.stack([M_B1, M_B2])
-    dM = brake_torque_rate(mode, M, D, ab)
-    dx = jnp.concatenate([xv[7:], zdot, dM, dv_ref[None]])
-    f.update(mode_1=mode[0], mode_2=mode[1], s_ref1=slip[0], s_ref2=slip[1], a_x=zdot[0])
+    M = jnp.stack([s.M_Bc1, s.M_Bc2])
+    dM = brake_torque_rate(mode, M, D, cyc, s.a_mu, ab)
+    dc = cycle_rate(cyc, mode, ab)
+    dx = jnp.concatenate([xv[7:], zdot, dM, dv_ref[None], da[None], dmu[None], dc])
+    f.update(mode_1=mode[0], mode_2=mode[1], s_ref1=slip[0], s_ref2=slip[1], a_x=zdot[0],
+             a_bound=reference_deceleration_bound(s.a_est, ab))  # fmt: skip
     return dx, zdot, f
 
 
@@ -234,9 +352,10 @@ MODEL = Model(
 
 
 def initial_state(p: AbsBrakingParams, v0: float, eq: dict[str, float] | None = None) -> Any:
-    """Rolling at ``v0`` [m/s] from the static position, brakes released, ``v_ref = v0``."""
+    """Rolling at ``v0`` [m/s] from the static position, brakes released, ``v_ref = v0``, the
+    deceleration estimate at its dry-road value ``a_max``, no control cycle yet."""
     xv = np.asarray(rolling_state(p.vehicle, v0, eq))
-    return np.concatenate([xv, [0.0, 0.0, v0]])
+    return np.concatenate([xv, [0.0, 0.0, v0, float(p.abs.a_min), float(p.abs.a_max), 0.0, 0.0]])
 
 
 def braking_test(
