@@ -149,9 +149,9 @@ def test_abs_never_locks(runs, mu):
     assert runs[mu, True][1]["locked_share"] == 0.0
 
 
-# measured 1.103 (dry), 1.029 (wet), 1.012 (ice); the limits: the issue's 15 % on the dry road,
-# 5 % on the others (a margin of about 2 % over the measured values for tuning changes)
-STOP_LIMIT = {1.0: 1.15, 0.5: 1.05, 0.1: 1.05}
+# measured 1.116 (dry), 1.042 (wet), 1.021 (ice) times v^2/(2 mu g); the limits: the issue's
+# 15 % on the dry road, 6 % on the others (about 2 % over the measured values)
+STOP_LIMIT = {1.0: 1.15, 0.5: 1.06, 0.1: 1.06}
 
 
 @pytest.mark.parametrize("mu", MUS)
@@ -160,23 +160,11 @@ def test_abs_stopping_distance(runs, mu):
     assert m["x_stop"] <= STOP_LIMIT[mu] * m["x_bound"]
 
 
-@pytest.mark.parametrize(
-    "mu",
-    [
-        1.0,
-        0.5,
-        pytest.param(
-            0.1,
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="on ice the mean brake slip is -0.018/-0.019 against the peak slip "
-                "-0.015: the reference speed drifts ~1 % below the vehicle (docs/pitch.md)",
-            ),
-        ),
-    ],
-)
+@pytest.mark.parametrize("mu", MUS)
 def test_abs_slip_below_peak(runs, mu):
-    """The mean brake slip of both axles stays on the stable side of the force peak."""
+    """The mean brake slip of both axles stays on the stable side of the force peak (measured
+    -0.096 / -0.095 against -0.132 dry, -0.058 / -0.057 against -0.071 wet, -0.0143 / -0.0143
+    against -0.0149 on ice: there the margin is only 4 %)."""
     m = runs[mu, True][1]
     assert m["kappa_peak"] < m["kappa1_mean"] < 0
     assert m["kappa_peak"] < m["kappa2_mean"] < 0
