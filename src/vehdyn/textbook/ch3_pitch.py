@@ -25,7 +25,7 @@ TITLE = "drive and brake pitch (3.4), ABS braking (3.3.5)"
 
 NU = 0.7
 V0 = 100.0 / 3.6
-DEMAND = {1.0: 5000.0, 0.5: 2500.0, 0.1: 1000.0}  # N m: over-brakes the front axle on each road
+M_B = 5000.0  # N m: the same panic demand on every road (over-brakes the front axle even when dry)
 
 
 def reproduce(rep: Reproduction) -> None:
@@ -85,7 +85,7 @@ def reproduce(rep: Reproduction) -> None:
         runs = {}
         for enabled in (True, False):
             p = cabs.AbsBrakingParams(vehicle=car.replace(mu=mu), abs=ab.replace(enabled=enabled))
-            res, m = cabs.braking_test(p, v0=V0, M_B=DEMAND[mu], eq=eq)
+            res, m = cabs.braking_test(p, v0=V0, M_B=M_B, eq=eq)
             label = "ABS" if enabled else "no ABS"
             runs[label] = res
             table.append([mu, label, "none", m["x_stop"], m["x_bound"], m["a_mean"],
@@ -104,7 +104,7 @@ def reproduce(rep: Reproduction) -> None:
         )
     pad = variants["100 % anti-dive/anti-lift"]
     p = cabs.AbsBrakingParams(vehicle=pad, abs=ab)
-    res, m = cabs.braking_test(p, v0=V0, M_B=DEMAND[1.0], eq=ap.equilibrium(pad))
+    res, m = cabs.braking_test(p, v0=V0, M_B=M_B, eq=ap.equilibrium(pad))
     dry_runs["ABS, 100 % anti-dive"] = res
     table.append([1.0, "ABS", "100 % anti-dive", m["x_stop"], m["x_bound"], m["a_mean"],
                   m["kappa1_mean"], m["kappa2_mean"], m["kappa_peak"], m["locked_share"],
