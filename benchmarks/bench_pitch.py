@@ -2,7 +2,7 @@
 
 Scenario: braking with constant torques (1400 / 600 N m) from 30 m/s, so that the car stays
 above 10 m/s for the whole 10 s (no standstill stiffness).  Also the closed loop with the ABS
-(17 states), and a batch over the road friction.
+(21 states), and a batch over the road friction.
 """
 
 from __future__ import annotations
@@ -55,7 +55,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
         ),
         simulation_row(
             model="pitch_plane_abs (RK4)",
-            states=17,
+            states=len(cabs.STATES),
             steps=int(t_end / dt),
             t_sim=t_end,
             single=single_abs,
