@@ -114,7 +114,9 @@ class AbsParams(ParamsBase):
     tau_b: float = param("s", "time constant of the brake torque following the demand", gt=0)
     v_min: float = param("m/s", "limit speed below which no control occurs", gt=0)
     a_max: float = param("m/s^2", "largest plausible vehicle deceleration (dry road)", gt=0)
-    a_min: float = param("m/s^2", "smallest deceleration bound of the reference speed", gt=0)
+    a_min: float = param(
+        "m/s^2", "floor of the estimates, added to the reference slope (lag allowance)", gt=0
+    )
     a_margin: float = param("-", "relative margin of the reference slope over the estimate", ge=0)
     tau_ref: float = param("s", "time constant of the reference speed following the wheels", gt=0)
     tau_a: float = param("s", "time constant of the deceleration estimate in hold phases", gt=0)
@@ -151,7 +153,8 @@ def wheel_deceleration_limit(mu: Any, r_D: Any, g: float = G_NOTES) -> Any:
 
 def reference_deceleration_bound(a_est: Any, p: AbsParams) -> Any:
     """Largest deceleration [m/s^2] of the reference speed: the estimate ``a_est`` with the
-    relative margin ``a_margin``, limited to ``[a_min, a_max]``."""
+    relative margin ``a_margin`` plus the floor ``a_min``, at most ``a_max``:
+    ``min(a_est (1 + a_margin) + a_min, a_max)``."""
     return jnp.minimum(a_est * (1.0 + p.a_margin) + p.a_min, p.a_max)
 
 
@@ -353,7 +356,8 @@ MODEL = Model(
 
 def initial_state(p: AbsBrakingParams, v0: float, eq: dict[str, float] | None = None) -> Any:
     """Rolling at ``v0`` [m/s] from the static position, brakes released, ``v_ref = v0``, the
-    deceleration estimate at its dry-road value ``a_max``, no control cycle yet."""
+    deceleration estimate at its floor ``a_min``, the friction estimate at its dry-road value
+    ``a_max``, no control cycle yet."""
     xv = np.asarray(rolling_state(p.vehicle, v0, eq))
     return np.concatenate([xv, [0.0, 0.0, v0, float(p.abs.a_min), float(p.abs.a_max), 0.0, 0.0]])
 
