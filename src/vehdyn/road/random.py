@@ -182,6 +182,8 @@ def isotropic_coherence(omega: Any, track_width: float, w: float) -> Any:
     x = np.maximum(np.asarray(omega, float) * float(track_width), 1e-12)
     with np.errstate(under="ignore", over="ignore"):
         g = 2.0 * (0.5 * x) ** nu * kv(nu, x) / gamma(nu)
+    # for large Ωb, K_ν underflows to 0 while (Ωb/2)^ν overflows: 0·inf = NaN where the exact
+    # limit is 0; the clip removes round-off just above 1 at Ωb -> 0
     return np.clip(np.nan_to_num(g, nan=0.0), 0.0, 1.0)
 
 
