@@ -52,6 +52,28 @@ def load_hardpoints(name: str) -> Any:
     return load_params(SUSPENSION_TYPES[typ], path)
 
 
+def _write_steering_csv(file: Path, st: Any, *, input_name: str, input_unit: str) -> None:
+    """Steering characteristic table: steering-wheel angle, linkage input (rack travel or
+    steering-box output angle ``st.rack``), wheel angles, Ackermann angle and deviation (4.4),
+    overall ratio."""
+    rows = np.column_stack(
+        [
+            st.delta_L,
+            st.rack,
+            st.delta_left,
+            st.delta_right,
+            st.ackermann_outer,
+            st.ackermann_deviation,
+            st.ratio,
+        ]
+    )
+    header = (
+        f"delta_L,{input_name},delta_left,delta_right,ackermann_outer,ackermann_deviation,ratio"
+        f"  # rad, {input_unit}, rad, rad, rad, rad, -"
+    )
+    np.savetxt(file, rows, delimiter=",", header=header, comments="", fmt="%.17g")
+
+
 def analyse_axle(
     hp: Any,
     name: str,
@@ -112,26 +134,7 @@ def analyse_axle(
         if not mech.steered:
             raise ConfigError(f"{name}: {mech.name} has no steering input (--steering)")
         st = rack_and_pinion(hp, steering, n=rack_points)
-        rows = np.column_stack(
-            [
-                st.delta_L,
-                st.rack,
-                st.delta_left,
-                st.delta_right,
-                st.ackermann_outer,
-                st.ackermann_deviation,
-                st.ratio,
-            ]
-        )
-        header = "delta_L,rack,delta_left,delta_right,ackermann_outer,ackermann_deviation,ratio"
-        np.savetxt(
-            path(f"{name}_steering.csv"),
-            rows,
-            delimiter=",",
-            header=header + "  # rad, m, rad, rad, rad, rad, -",
-            comments="",
-            fmt="%.17g",
-        )
+        _write_steering_csv(path(f"{name}_steering.csv"), st, input_name="rack", input_unit="m")
         save_figure(plot_steering({name: st}, title=f"{name}: rack and pinion"), f"{name}_steering")
         out["steering_ratio"] = float(st.ratio[rack_points // 2])
         out["max_wheel_angle"] = float(np.max(np.abs(st.delta_inner)))
@@ -155,26 +158,7 @@ def analyse_bus_steering(
     if points < 3 or points % 2 == 0:
         raise ConfigError(f"--rack-points = {points}: expected an odd number >= 3")
     st = bus_steering(p, n=points)
-    rows = np.column_stack(
-        [
-            st.delta_L,
-            st.rack,
-            st.delta_left,
-            st.delta_right,
-            st.ackermann_outer,
-            st.ackermann_deviation,
-            st.ratio,
-        ]
-    )
-    header = "delta_L,delta_H,delta_left,delta_right,ackermann_outer,ackermann_deviation,ratio"
-    np.savetxt(
-        path(f"{name}_steering.csv"),
-        rows,
-        delimiter=",",
-        header=header + "  # rad, rad, rad, rad, rad, rad, -",
-        comments="",
-        fmt="%.17g",
-    )
+    _write_steering_csv(path(f"{name}_steering.csv"), st, input_name="delta_H", input_unit="rad")
     save_figure(
         plot_steering({name: st}, title=f"{name}: bus steering (Fig. 1.7)"), f"{name}_steering"
     )
