@@ -41,6 +41,8 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import dataclasses
+import functools
+import typing
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any, TypeVar, dataclass_transform
 
@@ -253,12 +255,22 @@ class ParamsBase:
         return _replace(self, changes)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain-Python view (floats, lists, nested dicts), e.g. for YAML files."""
+        """Plain-Python view (floats, lists, nested dicts), e.g. for YAML files.
+
+        A nested parameter set in a field whose declared type is not exactly its class (a
+        polymorphic field such as a road surface typed ``Any`` or a base class) carries
+        ``type: ClassName``, so that :func:`vehdyn.io.config.params_from_mapping` rebuilds the
+        same set from the mapping.
+        """
         out: dict[str, Any] = {}
+        hints = _field_hints(type(self))
         for f in dataclasses.fields(self):  # type: ignore[arg-type]
             v = getattr(self, f.name)
             if is_parameters(v):
-                out[f.name] = v.to_dict()
+                sub = v.to_dict()
+                if hints.get(f.name) is not type(v):
+                    sub = {"type": type(v).__name__, **sub}
+                out[f.name] = sub
             elif isinstance(v, np.ndarray | jax.Array):
                 arr = np.asarray(v)
                 out[f.name] = arr.item() if arr.ndim == 0 else arr.tolist()
@@ -469,6 +481,15 @@ _REGISTERED: list[type] = []
 def registered_parameter_classes() -> list[type]:
     """Every class made by :func:`parameters` so far (for ``type:`` names in YAML files)."""
     return list(_REGISTERED)
+
+
+@functools.cache
+def _field_hints(cls: type) -> dict[str, Any]:
+    """Resolved field annotations of a parameter class (empty where they do not resolve)."""
+    try:
+        return typing.get_type_hints(cls)
+    except Exception:  # pragma: no cover - an annotation that names an unimportable type
+        return {}
 
 
 def is_parameters(obj: Any) -> bool:

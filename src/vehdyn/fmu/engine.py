@@ -80,19 +80,33 @@ def _set_path(d: dict[str, Any], dotted: str, value: float) -> None:
 
 @functools.lru_cache(maxsize=16)
 def _advance(model: Model, method: str, dt: float) -> Any:
-    """Jitted ``(p, x, u, t0, k0, n) -> x after n steps`` (n dynamic: one compilation)."""
+    """Jitted ``(p, x, u, t0, k0, n) -> x after n steps``.
+
+    ``n`` (the communication step in internal steps) is static: the loop is a ``lax.scan`` of
+    fixed length, as in :func:`vehdyn.simulate`, compiled once per communication-step size (a
+    co-simulation master usually keeps one).  A dynamic trip count would make it a ``while``
+    loop, whose lowering fails for models that differentiate inside their right-hand side
+    (the full vehicle's ``jacfwd`` of its kinematics: JAX cannot lower the float0 tangent
+    constant in a while body).
+    """
     stepper = STEPPERS[method][0]
 
-    def run(p: Any, x: Any, u: Any, t0: Any, k0: Any, n: Any) -> Any:
+    def run(p: Any, x: Any, u: Any, t0: Any, k0: Any, n: int) -> Any:
         def f(t: Any, y: Any) -> Any:
             return model.rhs(t, y, u, p)
 
-        def body(i: Any, y: Any) -> Any:
-            return stepper(f, t0 + (k0 + i) * dt, y, dt)
+        def body(y: Any, i: Any) -> Any:
+            return stepper(f, t0 + (k0 + i) * dt, y, dt), None
 
-        return jax.lax.fori_loop(0, n, body, x)
+        return jax.lax.scan(body, x, jnp.arange(n))[0]
 
-    return jax.jit(run)
+    return jax.jit(run, static_argnums=5)
+
+
+@functools.lru_cache(maxsize=16)
+def _outputs(model: Model) -> Any:
+    """Jitted ``(t, x, u, p) -> flat outputs`` (one compilation per model)."""
+    return jax.jit(model.evaluate_outputs)
 
 
 class CoSimEngine:
@@ -178,7 +192,7 @@ class CoSimEngine:
             return float(self.x[i])
         if self._y is None:
             self._y = np.asarray(
-                self.model.evaluate_outputs(
+                _outputs(self.model)(
                     self.time, jnp.asarray(self.x), jnp.asarray(self.u), self.params
                 )
             )

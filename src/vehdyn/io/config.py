@@ -304,7 +304,14 @@ def _check_number(v: Any, hint: Any, where: str) -> Any:
     )
 
 
+def _as_tuple(v: Any) -> Any:
+    """YAML/JSON lists as (nested) tuples, for static fields declared ``tuple``."""
+    return tuple(_as_tuple(e) for e in v) if isinstance(v, list | tuple) else v
+
+
 def _check_static(v: Any, hint: Any, where: str) -> Any:
+    if hint is tuple and isinstance(v, list):
+        return _as_tuple(v)
     ok = {str: str, bool: bool, int: int}.get(hint)
     if ok is None:
         return v
