@@ -48,6 +48,11 @@ class Model:
     rhs: RHS
     output_fn: OutputFn | None = None
     description: str = ""
+    result_check: Callable[[Any, Any], None] | None = None
+    """Optional post-run check ``(params, result) -> None`` that raises a one-line
+    :class:`~vehdyn.SimulationError` naming what left the model's valid range (e.g. a wheel
+    travel outside the kinematics tables); :func:`vehdyn.simulate` calls it for single runs with
+    ``strict=True``, before the failure check."""
 
     def __post_init__(self) -> None:
         if not is_parameters(self.params_type):

@@ -362,12 +362,14 @@ def _wrap(
     )
 
 
-def _finish(result: SimResult, strict: bool) -> SimResult:
+def _finish(result: SimResult, strict: bool, check: Any = None) -> SimResult:
     if _is_traced(result.x):
         return result
     result = jax.tree_util.tree_map(np.asarray, result)
     result = mark_blowup(result)  # states/outputs beyond BLOWUP_BOUND, NaN outputs (result.py)
     if strict:
+        if check is not None:  # the model's own check first: it names the cause of a failure
+            check(result)
         result.raise_if_failed()
     return result
 
@@ -441,6 +443,7 @@ def _run_fixed_step(
     axes: tuple[int | None, int | None, int | None] | None,
     strict: bool,
     stop_key: tuple[Any, ...],
+    check: Any = None,
 ) -> SimResult:
     """Compiled run (vmapped over ``axes``), exact failure refinement, result wrapping."""
     try:
@@ -451,7 +454,7 @@ def _run_fixed_step(
     if not _is_traced(traj.x):
         traj = _refine_failures(model, traj, params, source, solver=solver, grid=grid, axes=axes)
     events = ev.as_events(model, stop_key or None)
-    return _finish(_wrap(model, traj, grid, solver, events), strict)
+    return _finish(_wrap(model, traj, grid, solver, events), strict, check)
 
 
 def simulate(
@@ -499,7 +502,9 @@ def simulate(
         Store every k-th step (must divide the number of steps).
     strict
         Raise :class:`~vehdyn.SimulationError` when the run fails (non-finite states, failed
-        reference solve) instead of returning a result with ``success == False``.
+        reference solve) instead of returning a result with ``success == False``; a model's
+        own post-run check (:attr:`Model.result_check`, e.g. the vehicle's kinematics range)
+        runs first.
     stop_when
         One event or a sequence (:class:`~vehdyn.StopWhen`, :class:`~vehdyn.Event`); see
         :mod:`vehdyn.core.events`.  The result's ``status``, ``message``, ``t_event`` and
@@ -515,6 +520,9 @@ def simulate(
     stop_key = _stop_key(stop_when)
     x0v = _state_vector(model, x0)
     source = as_input_source(model.inputs, inputs)
+    check = (
+        functools.partial(model.result_check, params) if model.result_check is not None else None
+    )
     if isinstance(sol, Reference):
         if np.ndim(x0v) != 1:
             raise SimulationError(
@@ -524,7 +532,7 @@ def simulate(
         events = ev.as_events(model, stop_key or None)
         _setup_checks(model, params, x0v, source, grid.t0)
         traj, reason = _reference(model, params, x0v, source, grid, sol, events)
-        return _finish(_wrap(model, traj, grid, sol, events, reason), strict)
+        return _finish(_wrap(model, traj, grid, sol, events, reason), strict, check)
     if np.ndim(x0v) != 1:
         raise SimulationError(
             f"x0 has shape {np.shape(x0v)}; for several initial states use "
@@ -533,7 +541,7 @@ def simulate(
     assert isinstance(sol, FixedStepSolver)
     sol.stepper(model)  # validates model-dependent options (stiff state names)
     _setup_checks(model, params, x0v, source, grid.t0)
-    return _run_fixed_step(model, params, x0v, source, grid, sol, None, strict, stop_key)
+    return _run_fixed_step(model, params, x0v, source, grid, sol, None, strict, stop_key, check)
 
 
 def _state_vector(model: Model, x0: Any) -> Any:

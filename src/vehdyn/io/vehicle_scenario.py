@@ -14,9 +14,9 @@ Format (YAML, SI units)::
     simulation: {t_end: 5.0, dt: 0.001, method: rk4, save_every: 10}
     plot: [v_x, yaw_rate, a_y]
 
-Missing inputs are zero.  (``vehdyn run`` does not yet check the wheel travels against the range
-of the corner kinematics after the run; :func:`vehdyn.models.vehicle.checks.check_travel_range`
-does, from Python.)
+Missing inputs are zero.  A run that takes a wheel travel outside the range of its corner
+kinematics fails with a one-line error naming the corner, the travel and the time (the vehicle
+model's ``result_check``, :func:`vehdyn.models.vehicle.checks.check_travel_range`).
 """
 
 from __future__ import annotations

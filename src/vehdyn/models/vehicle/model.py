@@ -9,6 +9,7 @@ attachment-point labels (``F_attach``/``attach_*`` have the static shape ``(n_at
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import types
@@ -180,9 +181,16 @@ def vehicle_block(attach: tuple[str, ...] = ()) -> Block:
 def vehicle_model(attach: tuple[str, ...] = ()) -> Model:
     """The vehicle block alone as a model (its own signal names; cached per ``attach``)."""
     blk = vehicle_block(tuple(attach))
-    model = blk.as_model(blk.name)
+    model = dataclasses.replace(blk.as_model(blk.name), result_check=_check_kinematics_range)
     object.__setattr__(model, "block", blk)
     return model
+
+
+def _check_kinematics_range(p: VehicleParams, res: Any) -> None:
+    """Post-run check of a strict single run: every wheel travel within its kinematics."""
+    from vehdyn.models.vehicle.checks import check_travel_range
+
+    check_travel_range(p.vehicle, res.t, res["travel"])
 
 
 def _layout_of(model: Any) -> SignalLayout:
