@@ -23,7 +23,9 @@ def _run(data: veh.VehicleData, *, strict: bool = True):  # type: ignore[no-unty
     p = veh.vehicle_params(data, road=FlatRoad(mu=1.0))
     eq = veh.static_equilibrium(veh.MODEL, p, v=15.0)
     # a steering-wheel step of 90 deg at 15 m/s rolls the body by a few centimetres of travel
-    u = veh.input_table(veh.MODEL, [0.0, 0.05, 0.1, 10.0], delta_sw=[0.0, 0.0, np.pi / 2, np.pi / 2])
+    u = veh.input_table(
+        veh.MODEL, [0.0, 0.05, 0.1, 10.0], delta_sw=[0.0, 0.0, np.pi / 2, np.pi / 2]
+    )
     return simulate(veh.MODEL, p, eq["x0"], u, t_end=T_END, dt=DT, save_every=10, strict=strict)
 
 
@@ -39,6 +41,7 @@ def test_travel_outside_the_kinematics_is_named() -> None:
     msg = str(err.value)
     assert "\n" not in msg
     assert msg.startswith("corner f"), msg
-    assert "outside the kinematics range" in msg and "at t = " in msg
+    assert "outside the kinematics range" in msg
+    assert "at t = " in msg
     # a non-strict run returns the result for inspection, as for any other failure
     assert np.isfinite(np.asarray(_run(narrow, strict=False)["travel"])).all()
