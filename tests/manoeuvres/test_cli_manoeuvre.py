@@ -27,6 +27,14 @@ def test_step_steer_files(tmp_path: Path) -> None:
     units = json.loads((out / "results.json").read_text())["units"]
     assert units["yaw_rate"] == "rad/s"
     assert not list(out.glob(".partial-*"))  # the temporary folder is gone
+    try:
+        import plotly  # noqa: F401
+    except ImportError:  # the 'report' extra is optional
+        assert not (out / "report.html").exists()
+    else:
+        page = (out / "report.html").read_text()
+        assert "iso7401_step: midsize_planar" in page
+        assert '"name": "yaw_rate"' in page
     assert main(args) == 2  # an existing, non-empty folder is not overwritten silently
 
 

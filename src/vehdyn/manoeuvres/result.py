@@ -11,6 +11,7 @@ error never leaves a half-written output folder.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -88,8 +89,21 @@ class ManoeuvreResult:
             lines.append(f"  verdict: {'PASS' if self.passed else 'FAIL'}")
         return "\n".join(lines)
 
-    def save(self, out: str | Path, *, overwrite: bool = False, plots: bool = True) -> list[Path]:
-        """Write results, metrics and plots into ``out`` (module docstring); returns the files."""
+    def save(
+        self,
+        out: str | Path,
+        *,
+        overwrite: bool = False,
+        plots: bool = True,
+        report: bool = True,
+        geometry: Mapping[str, float] | None = None,
+    ) -> list[Path]:
+        """Write results, metrics and plots into ``out`` (module docstring); returns the files.
+
+        With ``report`` (and plotly installed, the ``report`` extra) also ``report.html``, the
+        interactive page of :func:`vehdyn.plot.report.manoeuvre_report_html` (vehicle outline
+        ``geometry``: ``length``, ``width`` [m]); without plotly it is skipped with a log line.
+        """
         import json
         import shutil
         import tempfile
@@ -115,6 +129,18 @@ class ManoeuvreResult:
             from vehdyn.plot.manoeuvres import figures_for
 
             figures = figures_for(self)
+        page = None
+        if report:
+            try:
+                import plotly  # noqa: F401
+            except ImportError:
+                logging.getLogger(__name__).info(
+                    "no report.html: pip install 'vehdyn[report]' for the interactive report"
+                )
+            else:
+                from vehdyn.plot.report import manoeuvre_report_html
+
+                page = manoeuvre_report_html(self, geometry=geometry)
         written = []
         with tempfile.TemporaryDirectory(dir=out, prefix=".partial-") as tmp:
             tmpd = Path(tmp)
@@ -128,6 +154,8 @@ class ManoeuvreResult:
 
             for fname, fig in figures:
                 save(fig, tmpd / fname)
+            if page is not None:
+                (tmpd / "report.html").write_text(page, encoding="utf-8")
             for f in sorted(tmpd.iterdir()):
                 target = out / f.name
                 shutil.move(str(f), str(target))

@@ -37,7 +37,14 @@ from vehdyn.core.result import SimResult
 from vehdyn.io.optional import require
 from vehdyn.io.paths import check_writable_file
 
-__all__ = ["Body", "find_poses", "report_html", "write_report"]
+__all__ = [
+    "Body",
+    "find_poses",
+    "manoeuvre_report_html",
+    "report_html",
+    "write_manoeuvre_report",
+    "write_report",
+]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -116,35 +123,49 @@ def find_poses(
         default a 4.5 m x 1.8 m car (drawing only).
     """
     r = res.variant(variant) if res.is_batch else res
-    everything = set(r.channel_names)
+    return _poses(set(r.channel_names), r.__getitem__, np.asarray(r.t, float), speed, geometry)
+
+
+def _poses(
+    everything: set[str],
+    get: Any,
+    t: np.ndarray,
+    speed: float | None,
+    geometry: Mapping[str, float] | None,
+) -> list[Body]:
+    """:func:`find_poses` on channels ``everything`` read by ``get(name)`` at the times ``t``."""
     # a composition namespaces its blocks' signals ("vehicle.x_A"): look in every namespace,
     # the outermost first
     prefixes = sorted({n.rsplit(".", 1)[0] + "." for n in everything if "." in n}, key=len)
     for prefix in ["", *prefixes]:
         local = {n[len(prefix) :] for n in everything if n.startswith(prefix)}
-        bodies = _detect(r, prefix, local, speed, geometry)
+        bodies = _detect(lambda n, pre=prefix: get(pre + n), t, local, speed, geometry)
         if bodies:
             return bodies
     return []
 
 
 def _detect(
-    r: SimResult,
-    prefix: str,
+    get: Any,
+    t: np.ndarray,
     names: set[str],
     speed: float | None,
     geometry: Mapping[str, float] | None,
 ) -> list[Body]:
-    """:func:`find_poses` within one namespace ``prefix`` (``names`` without it)."""
+    """:func:`find_poses` within one namespace (``names`` and ``get`` without its prefix)."""
     g = {"length": 4.5, "width": 1.8, **(geometry or {})}
-    t = np.asarray(r.t, dtype=float)
 
     def ch(n: str) -> np.ndarray:
-        return np.asarray(r[prefix + n], dtype=float)
+        return np.asarray(get(n), dtype=float)
 
     half = 0.5 * g["length"]
     bodies: list[Body] = []
-    if {"x", "y", "z", "phi", "theta", "psi"} <= names:
+    # 3-D pose: Cardan angles named phi/theta (rigid-body models) or roll/pitch (the vehicle)
+    angles = next(
+        (a for a in (("phi", "theta"), ("roll", "pitch")) if {"x", "y", "z", *a, "psi"} <= names),
+        None,
+    )
+    if angles is not None:
         x, y, psi = ch("x"), ch("y"), ch("psi")
         bodies.append(Body("vehicle", "plan", x, y, psi, -half, half, g["width"]))
         bodies.append(
@@ -158,8 +179,8 @@ def _detect(
                 half,
                 g["width"],
                 z=ch("z"),
-                roll=ch("phi"),
-                pitch=ch("theta"),
+                roll=ch(angles[0]),
+                pitch=ch(angles[1]),
             )
         )
     elif {"x", "y", "psi"} <= names:
@@ -273,7 +294,7 @@ def report_html(
     max_variants: int = 10,
 ) -> str:
     """The report page as a string (see module docstring and :func:`write_report`)."""
-    po = require("plotly.offline", "report")
+    require("plotly.offline", "report")
     from vehdyn.io.results import flat_channels
 
     if channels:
@@ -313,6 +334,12 @@ def report_html(
             f"{t.size} samples, t = {t[0]:g} … {t[-1]:g} s"
         ),
     }
+    return _page(data)
+
+
+def _page(data: Mapping[str, Any]) -> str:
+    """The self-contained page for the payload ``data`` (keys as built by :func:`report_html`)."""
+    po = require("plotly.offline", "report")
     payload = json.dumps(data, allow_nan=False).replace("</", "<\\/")
     return _TEMPLATE.format(
         title=html.escape(data["title"]),
@@ -347,6 +374,113 @@ def write_report(
     path = Path(path)
     check_writable_file(path, overwrite=overwrite)
     page = report_html(res, **options)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".part")
+    tmp.write_text(page, encoding="utf-8")
+    tmp.replace(path)
+    return path
+
+
+_MANOEUVRE_CHANNELS = (
+    "delta_sw", "delta", "v", "a_x", "a_y", "yaw_rate", "beta", "roll", "y", "F_z",
+)  # fmt: skip
+"""Default panels of a manoeuvre report, in this order, where the runs have them."""
+
+
+def manoeuvre_report_html(
+    result: Any,
+    *,
+    run: str | None = None,
+    channels: Sequence[str] | None = None,
+    road: Any = None,
+    geometry: Mapping[str, float] | None = None,
+    max_variants: int = 10,
+) -> str:
+    """The report page of a :class:`~vehdyn.manoeuvres.result.ManoeuvreResult`.
+
+    The run ``run`` (default: the first) is shown and animated; the other runs of the same
+    length (a speed or amplitude series) are overlaid in the time histories, at most
+    ``max_variants`` in all.  The metrics table holds the manoeuvre's characteristic values and
+    its verdict; channels and units are the standard ones of :mod:`vehdyn.manoeuvres.vehicle`.
+    """
+    from vehdyn.core.signals import CORNERS
+    from vehdyn.manoeuvres.vehicle import STANDARD_UNITS
+
+    require("plotly.offline", "report")
+    labels = list(result.runs)
+    if not labels:
+        raise ConfigError(f"report of manoeuvre {result.name!r}: it has no runs")
+    label = labels[0] if run is None else run
+    if label not in result.runs:
+        raise ConfigError(
+            f"report: run {label!r} not in manoeuvre {result.name!r}; runs: {', '.join(labels)}"
+        )
+    main = result.runs[label]
+    t = np.asarray(main["t"], dtype=float)
+    same = [label] + [k for k in labels if k != label and np.shape(result.runs[k]["t"]) == t.shape]
+    same = same[:max_variants]
+    names = list(channels) if channels else [c for c in _MANOEUVRE_CHANNELS if c in main]
+    missing = [n for n in names if n not in main]
+    if missing:
+        raise ConfigError(
+            f"report: channel {missing[0]!r} not in run {label!r}; channels: {', '.join(main)}"
+        )
+    panels, summary = [], []
+    for n in names:
+        a = np.asarray(main[n], dtype=float)
+        unit = STANDARD_UNITS.get(n, "")
+        if a.ndim == 2:
+            cols = CORNERS if a.shape[1] == len(CORNERS) else tuple(map(str, range(a.shape[1])))
+            traces = [
+                {"label": f"{n}[{c}]", "values": [_clean(a[:, j])]} for j, c in enumerate(cols)
+            ]
+            series = [(f"{n}[{c}]", a[:, j]) for j, c in enumerate(cols)]
+        else:
+            values = [_clean(np.asarray(result.runs[k][n], dtype=float)) for k in same]
+            traces = [{"label": n, "values": values}]
+            series = [(n, a)]
+        panels.append({"name": n, "unit": unit, "traces": traces})
+        for col, v in series:
+            summary.append(
+                [col, unit, f"{v[-1]:.6g}", f"{np.nanmin(v):.6g}", f"{np.nanmax(v):.6g}",
+                 f"{np.sqrt(np.nanmean(v**2)):.6g}"]
+            )  # fmt: skip
+    bodies = _poses(set(main), main.__getitem__, t, None, geometry)
+    metrics: dict[str, Any] = {}
+    if result.passed is not None:
+        metrics["verdict"] = "passed" if result.passed else "failed"
+    for k, v in result.metrics.items():
+        if isinstance(v, bool | str):
+            metrics[k] = str(v)
+        elif isinstance(v, int | float | np.floating | np.integer) and np.isfinite(v):
+            metrics[k] = float(v)
+    data = {
+        "title": f"{result.name}: {result.vehicle}",
+        "model": result.vehicle,
+        "t": t.tolist(),
+        "panels": panels,
+        "n_variants": len(same),
+        "variant": 0,
+        "bodies": [b.as_json() for b in bodies],
+        "road": _road_json(road, bodies),
+        "metrics": _metrics_rows(metrics),
+        "summary": summary,
+        "info": (
+            f"manoeuvre {result.name}, vehicle {result.vehicle}, run {label!r} "
+            f"({len(same)} of {len(labels)} runs overlaid), {t.size} samples, "
+            f"t = {t[0]:g} … {t[-1]:g} s"
+        ),
+    }
+    return _page(data)
+
+
+def write_manoeuvre_report(
+    result: Any, path: str | Path, *, overwrite: bool = False, **options: Any
+) -> Path:
+    """Write :func:`manoeuvre_report_html` of ``result`` to ``path`` (``.html``)."""
+    path = Path(path)
+    check_writable_file(path, overwrite=overwrite)
+    page = manoeuvre_report_html(result, **options)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".part")
     tmp.write_text(page, encoding="utf-8")

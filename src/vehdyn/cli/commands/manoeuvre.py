@@ -3,7 +3,7 @@
 Options: ``--speed`` [km/h] (the test speed ``v``), ``--set NAME=VALUE`` for any other option of
 the procedure (SI units, radians; ``vehdyn manoeuvre NAME --list-options`` shows them), or a
 scenario file ``--config FILE.yaml`` with ``manoeuvre``, ``vehicle`` and ``options`` keys (the
-command line wins).  Writes results.csv/json, metrics.json/csv and the plots into ``--out``.
+command line wins).  Writes results.csv/json, metrics.json/csv, the plots and report.html into ``--out``.
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ def configure(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, help="output folder")
     p.add_argument("--overwrite", action="store_true", help="write into a non-empty folder")
     p.add_argument("--no-plots", action="store_true", help="skip the figures")
+    p.add_argument("--no-report", action="store_true", help="skip the interactive report.html")
     p.add_argument("--list", action="store_true", help="list manoeuvres and vehicles")
     p.add_argument("--list-options", action="store_true", help="list the options of NAME")
 
@@ -109,7 +110,17 @@ def run(args: argparse.Namespace) -> int:
         update(f"running with {veh.name}")
         res = run_manoeuvre(name, veh, **options)
         update("writing results and plots")
-        files = res.save(args.out, overwrite=True, plots=not args.no_plots)
+        files = res.save(
+            args.out,
+            overwrite=True,
+            plots=not args.no_plots,
+            report=not args.no_report,
+            geometry={
+                "length": veh.front + veh.rear,
+                "width": veh.width,
+                "wheelbase": veh.wheelbase,
+            },
+        )
     print(res.summary())
     print("written:", ", ".join(str(f) for f in files))
     return 0
