@@ -225,3 +225,36 @@ def test_dotted_parameter_path(tmp_path: Path) -> None:
     )
     # same points, one padded to the chunk size: equal to round-off of a different batch width
     np.testing.assert_allclose(f_ss, np.asarray(direct["F_y_ss"])[:, -1], rtol=1e-12)
+
+
+VEHICLE_SCENARIO = """\
+description: the sedan rolling straight on, for a sweep of its spring
+model: vehicle
+vehicle: lfdm_sedan
+road: {type: FlatRoad, mu: 1.0}
+initial: {v: 10.0}
+inputs: {M_drive: 22.0}
+simulation: {t_end: 0.2, dt: 0.001, save_every: 20}
+"""
+
+
+@pytest.mark.slow
+def test_vehicle_sweep_starts_each_point_in_its_equilibrium(tmp_path: Path) -> None:
+    """A sweep of the full vehicle's front tire stiffness: every design point settles into its
+    own static equilibrium (``Scenario.initial_state``: tire deflection, rolling radius, wheel
+    spin) instead of starting from the nominal car's state."""
+    (tmp_path / "veh.yaml").write_text(VEHICLE_SCENARIO)
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        "scenarios: [veh.yaml]\nchunk_size: 2\nchannels: [omega]\n"
+        "design: {kind: grid, parameters: {vehicle.front.tire.cz_N: [3.5e5, 4.5e5]}}\n"
+    )
+    res = sweep(path, tmp_path / "out", scheduler="serial")
+    assert res.failures == []
+    om = np.asarray(res.load()["omega"])[:, :, 0]  # front-left wheel spin, (2 points, n_t)
+    # the softer tire rolls on a smaller radius: it spins faster at the same 10 m/s
+    # (measured 31.11 vs 30.92 rad/s; from the nominal state both would start at 30.92)
+    assert om[0, 0] > om[1, 0] + 0.1
+    # and it starts settled: the spin moves by < 0.1 rad/s in 0.2 s (measured 0.06; from the
+    # nominal state 0.29, the wheel spinning up to its rolling radius)
+    assert np.abs(om - om[:, :1]).max() < 0.1

@@ -122,6 +122,11 @@ class Scenario:
     method: str
     save_every: int
     plot: list[str]
+    initial_state: Any = None
+    """Optional ``params -> x0``: the scenario's initial state for other parameter values (the
+    vehicle's static equilibrium at the scenario's speed), so that a sweep over the vehicle's
+    parameters starts every design point settled (:mod:`vehdyn.sweeps`).  ``None``: ``x0``
+    does not depend on the parameters."""
 
     def simulate(self, *, strict: bool = True) -> Any:
         from vehdyn.core.simulate import simulate

@@ -132,6 +132,15 @@ def load_vehicle_scenario(raw: dict[str, Any], path: Path) -> Any:
     if bad:
         raise ConfigError(f"{source}: plot: unknown channels {bad}")
     st = eq["state"]
+
+    def initial_state(params: Any) -> dict[str, Any]:
+        """The static equilibrium of ``params`` at the scenario's initial speed and pose."""
+        e = veh.static_equilibrium(
+            model, params, v=doc.initial.v, x=doc.initial.x, y=doc.initial.y,
+            psi=doc.initial.psi, inputs=dict(doc.hold),
+        )  # fmt: skip
+        return {k: getattr(e["state"], k) for k in model.states.names}
+
     return Scenario(
         name=path.stem,
         description=doc.description,
@@ -144,4 +153,5 @@ def load_vehicle_scenario(raw: dict[str, Any], path: Path) -> Any:
         method=doc.simulation.method,
         save_every=doc.simulation.save_every,
         plot=plot,
+        initial_state=initial_state,
     )

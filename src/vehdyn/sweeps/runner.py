@@ -107,16 +107,29 @@ def _simulate_chunk(task: ChunkTask) -> SimResult:
     n = task.values.shape[0]
     padded = np.concatenate([task.values, np.repeat(task.values[-1:], task.chunk_size - n, 0)])
     params = vehdyn.vary(sc.params, **{p: padded[:, j] for j, p in enumerate(task.paths)})
+    x0: Any = sc.x0
+    if sc.initial_state is not None:  # each point in its equilibrium (the vehicle)
+        x0 = np.stack(
+            [
+                sc.model.state_vector(
+                    sc.initial_state(
+                        sc.params.replace(**{p: float(row[j]) for j, p in enumerate(task.paths)})
+                    )
+                )
+                for row in padded
+            ]
+        )
     res = vehdyn.simulate_batch(
         sc.model,
         params,
-        sc.x0,
+        x0,
         sc.inputs or None,
         t_end=sc.t_end,
         dt=sc.dt,
         method=sc.method,
         save_every=sc.save_every,
         batch_params=True,
+        batch_x0=np.ndim(x0) == 2,
     )
     res = dataclasses.replace(
         res,
