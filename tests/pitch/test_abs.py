@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from vehdyn import tire
 from vehdyn.control import abs as cabs
 from vehdyn.core.errors import ParameterError
 from vehdyn.io.config import load_preset
@@ -128,7 +129,8 @@ def runs(car, car_eq, abs_p):
     compilation): 30 s covers the stop on ice (mean deceleration ~0.98 m/s^2: 28.5 s)."""
     out = {}
     for mu, enabled in [(mu, True) for mu in MUS] + [(1.0, False)]:
-        p = cabs.braking_params(car.replace(mu=mu), abs_p.replace(enabled=enabled))
+        mu_rel = float(tire.relative_friction(mu, car.tire1))  # MUS are peak coefficients
+        p = cabs.braking_params(car.replace(mu=mu_rel), abs_p.replace(enabled=enabled))
         out[mu, enabled] = cabs.braking_test(p, v0=V0, M_B=M_DEMAND, t_end=30.0, eq=car_eq)
     return out
 
@@ -198,3 +200,14 @@ HAND_WRITTEN_X_STOP = {
 def test_composition_reproduces_the_hand_written_loop(runs):
     for key, x_stop in HAND_WRITTEN_X_STOP.items():
         assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-3), key
+
+
+def test_relative_friction_convention_keeps_the_physics(runs):
+    """The pitch model's ``mu`` became relative to the tire's reference (docs/conventions.md);
+    the peak coefficients MUS converted by ``tire.relative_friction`` give the stopping distances
+    of the former absolute convention (same values as above, measured before the change) to
+    1e-9: the conversion only moves the rounding of ``mu Fz_N / FMx_N`` (measured: equal to
+    ~1e-14)."""
+    for key, x_stop in HAND_WRITTEN_X_STOP.items():
+        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-9), key
+        assert runs[key][1]["x_bound"] == pytest.approx(V0**2 / (2 * key[0] * 9.81), rel=1e-12)

@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from vehdyn import tire
 from vehdyn.core.errors import ParameterError, SimulationError
 from vehdyn.core.multibody import assemble, body_from_velocities, check_system
 from vehdyn.models import pitch_plane as pp
@@ -196,16 +197,33 @@ def test_kinematics_validation():
 
 
 # ------------------------------------------------------------------ tire
-def test_road_friction_is_peak_coefficient(car):
-    """``mu`` of the model is the peak force coefficient at the nominal load (any road)."""
+def test_road_friction_is_relative(car):
+    """``mu`` of the model is relative to the tire's reference friction (docs/conventions.md):
+    its peak force at the nominal load is ``tire.peak_friction(tp, mu) F_z^N = mu FMx_N``."""
     tp = car.tire1
     Fz = float(tp.Fz_N)
-    mu0 = float(tp.FMx_N) / Fz
     F = jax.jit(lambda s, mu: pp.longitudinal_force(s, Fz, mu, tp))
     for mu in (1.0, 0.5, 0.1):
-        s_peak = float(tp.sMx_N) * mu / mu0  # TMeasy friction scaling moves the peak slip too
-        np.testing.assert_allclose(F(-s_peak, mu), -mu * Fz, rtol=1e-12)
+        s_peak = float(tp.sMx_N) * mu  # TMeasy friction scaling moves the peak slip too
+        peak = float(tire.peak_friction(tp, mu)) * Fz
+        np.testing.assert_allclose(peak, mu * float(tp.FMx_N), rtol=1e-15)
+        np.testing.assert_allclose(F(-s_peak, mu), -peak, rtol=1e-12)
         grid = np.linspace(-1.0, 1.0, 2001)
-        assert np.max(np.abs(np.asarray(jax.vmap(F, (0, None))(grid, mu)))) <= mu * Fz * (1 + 1e-12)
-    # at the measurement's own friction the tire module's values are reproduced
-    np.testing.assert_allclose(F(float(tp.sMx_N), mu0), tp.FMx_N, rtol=1e-12)
+        assert np.max(np.abs(np.asarray(jax.vmap(F, (0, None))(grid, mu)))) <= peak * (1 + 1e-12)
+    # relative_friction inverts peak_friction: the notes' mu = 1 road
+    mu1 = float(tire.relative_friction(1.0, tp))
+    np.testing.assert_allclose(F(-float(tp.sMx_N) * mu1, mu1), -Fz, rtol=1e-12)
+
+
+def test_friction_same_as_tire_module(car):
+    """One convention: the pitch model's force equals the tire module's combined force (used by
+    the tire rig, the straight-line model and the vehicle on a road of the same ``mu``) at pure
+    longitudinal slip, to rounding."""
+    tp = car.tire1
+    s = np.linspace(-1.0, 1.0, 41)
+    for mu in (1.0, 0.6, 0.1):
+        for Fz in (1500.0, 3800.0, 6000.0):
+            ref = tire.combined_forces(s, 0.0 * s, Fz, tp, mu=mu).F_x
+            np.testing.assert_allclose(
+                pp.longitudinal_force(s, Fz, mu, tp), ref, rtol=1e-12, atol=1e-9
+            )

@@ -82,15 +82,15 @@ def test_tcs_brakes_the_spinning_wheel_on_split_mu():
 def test_esc_reference_is_the_single_track_steady_state():
     p_st = load_preset(LinearSingleTrackParams, "single_track_linear", "fig4_14_car")
     e = esc_mod.esc_params_from_single_track(
-        p_st, **{k: getattr(ESC, k) for k in ("enabled", "i_s", "mu", "k_mu", "g", "tau_e",
+        p_st, **{k: getattr(ESC, k) for k in ("enabled", "i_s", "mu_peak", "k_mu", "g", "tau_e",
                  "e_thr", "beta_max", "k_beta", "k_M", "M_max", "k_red", "v_min")},
     )  # fmt: skip
     assert float(e.EG) == pytest.approx(float(understeer_gradient(p_st)))
     delta = 0.01
     _, omega_st = steady_state(p_st, delta)
-    ref = esc_mod.yaw_rate_reference(p_st.v, delta * float(e.i_s), e.replace(mu=10.0))
+    ref = esc_mod.yaw_rate_reference(p_st.v, delta * float(e.i_s), e.replace(mu_peak=10.0))
     assert float(ref) == pytest.approx(float(omega_st), rel=1e-9)
-    # saturated by k_mu mu g / v
+    # saturated by k_mu mu_peak g / v
     big = esc_mod.yaw_rate_reference(30.0, 3.0, e)
     assert float(big) == pytest.approx(0.85 * 9.81 / 30.0)
 

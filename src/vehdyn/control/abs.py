@@ -62,6 +62,7 @@ from vehdyn.core.block import Block, compose
 from vehdyn.core.params import ParamsBase, at, param, parameters
 from vehdyn.core.signals import Signal, SignalLayout
 from vehdyn.core.units import G_NOTES
+from vehdyn import tire
 from vehdyn.models import pitch_plane as pp
 
 __all__ = [
@@ -457,8 +458,11 @@ def braking_test(
     share of that time a wheel was locked (wheel speed below 5 % of the vehicle speed), and the
     largest pitch angle.
     """
+    tp = p.vehicle.tire1
+    mu = float(p.vehicle.mu)  # relative road friction (docs/conventions.md)
+    mu_peak, g = float(tire.peak_friction(tp, mu)), float(p.vehicle.g)  # the notes' mu
     if t_end is None:  # long enough for a mean deceleration of 0.35 mu g, whole seconds
-        t_end = float(np.ceil(v0 / (0.35 * float(p.vehicle.mu) * float(p.vehicle.g))) + 1.0)
+        t_end = float(np.ceil(v0 / (0.35 * mu_peak * g)) + 1.0)
     x0 = initial_state(p, v0, eq)
     u = {"M_B": M_B, "vehicle.M_A1": 0.0, "vehicle.M_A2": 0.0}
     res = vehdyn.simulate(MODEL, p, x0, u, t_end=t_end, dt=dt, save_every=save_every)
@@ -468,19 +472,17 @@ def braking_test(
     stopped = np.nonzero(v < v_stop)[0]
     k = int(stopped[0]) if stopped.size else len(t) - 1
     x_stop = float(x[k] - x[0])
-    mu, g = float(p.vehicle.mu), float(p.vehicle.g)
     fast = (v > float(p.abs.law.v_min)) & (np.arange(len(t)) <= k)
     R = float(p.vehicle.R)
     vs = np.maximum(v, 1e-3)
     kappa = [(R * np.asarray(res[f"vehicle.{n}"]) - v) / vs for n in ("phid_R1", "phid_R2")]
     locked = (kappa[0] < -0.95) | (kappa[1] < -0.95)  # wheel speed below 5 % of the vehicle's
-    tp = p.vehicle.tire1
-    s_M = float(tp.sMx_N) * mu / (float(tp.FMx_N) / float(tp.Fz_N))  # peak slip at F_z^N
+    s_M = float(tp.sMx_N) * mu  # peak slip at F_z^N (TMeasy scales s_M with the friction)
     metrics = {
         "stopped": bool(stopped.size),
         "t_stop": float(t[k]),
         "x_stop": x_stop,
-        "x_bound": v0**2 / (2.0 * mu * g),
+        "x_bound": v0**2 / (2.0 * mu_peak * g),
         "a_mean": v0**2 / (2.0 * x_stop) if x_stop > 0 else float("nan"),
         "kappa1_mean": float(np.mean(kappa[0][fast])) if fast.any() else float("nan"),
         "kappa2_mean": float(np.mean(kappa[1][fast])) if fast.any() else float("nan"),

@@ -6,7 +6,9 @@ intervention and engine torque reduction.
   ``delta = delta_sw / i_s``, the wheelbase ``L`` and the understeer gradient ``EG``
   [rad/(m/s^2)] (:func:`vehdyn.analysis.single_track.understeer_gradient`, see
   :func:`esc_params_from_single_track`), saturated by the friction: ``|psi_dot_ref| <=
-  k_mu mu g / v`` (a steady turn needs ``a_y = v psi_dot <= mu g``);
+  k_mu mu_peak g / v`` (a steady turn needs ``a_y = v psi_dot <= mu_peak g``; ``mu_peak`` is a
+  physical force-over-load coefficient -- the controller knows no tire --, not the relative road
+  friction ``mu`` of docs/conventions.md);
 * the yaw-rate error ``e = psi_dot - psi_dot_ref`` is filtered (time constant ``tau_e``, state
   ``e_f``); the corrective yaw moment asked for is ``-(|e_f| - e_thr)_+ sign(e_f)`` plus the
   side-slip term ``k_beta (|beta| - beta_max)_+ sign(beta)`` (``beta`` the vehicle's side-slip
@@ -53,8 +55,12 @@ class EscParams(ParamsBase):
     L: float = param("m", "wheelbase", gt=0)
     EG: float = param("rad s^2/m", "understeer gradient of the reference model")
     i_s: float = param("-", "steering ratio (steering-wheel / road-wheel angle)", gt=0)
-    mu: float = param("-", "friction assumed by the reference saturation", gt=0)
-    k_mu: float = param("-", "fraction of mu g / v allowed as reference yaw rate", gt=0, le=1.5)
+    mu_peak: float = param(
+        "-", "peak friction coefficient (force over load) assumed by the reference saturation", gt=0
+    )
+    k_mu: float = param(
+        "-", "fraction of mu_peak g / v allowed as reference yaw rate", gt=0, le=1.5
+    )
     g: float = param("m/s^2", "gravitational acceleration", gt=0)
     tau_e: float = param("s", "time constant of the yaw-error filter", gt=0)
     e_thr: float = param("rad/s", "yaw-rate error threshold (dead band)", ge=0)
@@ -75,10 +81,10 @@ def esc_params_from_single_track(p_st: Any, **kw: Any) -> EscParams:
 
 
 def yaw_rate_reference(v: Any, delta_sw: Any, p: EscParams) -> Any:
-    """Reference yaw rate [rad/s] (module docstring), saturated by ``k_mu mu g / v``."""
+    """Reference yaw rate [rad/s] (module docstring), saturated by ``k_mu mu_peak g / v``."""
     v_abs = jnp.maximum(jnp.abs(v), 0.1)
     ref = v * (delta_sw / p.i_s) / (p.L + p.EG * v * v)
-    lim = p.k_mu * p.mu * p.g / v_abs
+    lim = p.k_mu * p.mu_peak * p.g / v_abs
     return jnp.clip(ref, -lim, lim)
 
 

@@ -183,14 +183,13 @@ def linear_kinematics(dx_dz: float, dbeta_dz: float, travel: float = 0.2) -> Sus
 def longitudinal_force(s_x: Any, F_z: Any, mu: Any, tp: tire.TMeasyParams) -> Any:
     """Longitudinal TMeasy force ``F_x(s_x)`` [N] of one tire on a road of friction ``mu``.
 
-    The 1-D characteristic of :mod:`vehdyn.tire` (Fig. 2.7) with the load-dependent curve values
-    (:func:`vehdyn.tire.characteristics_at`).  ``mu`` is read as the road's peak friction
-    coefficient at the nominal load: the tire's relative friction is ``mu / mu_0`` with
-    ``mu_0 = FMx_N / Fz_N`` (the peak coefficient of the measurement), so that
-    ``F_x,max(F_z^N) = mu F_z^N`` (this keeps the bound ``v^2 / (2 mu g)`` of the stopping
-    distance meaningful).
+    The 1-D characteristic of :mod:`vehdyn.tire` (Fig. 2.7) with the load- and friction-dependent
+    curve values (:func:`vehdyn.tire.characteristics_at`).  ``mu`` is the road friction relative
+    to the tire's reference (vehdyn's one convention, docs/conventions.md): ``mu = 1`` is the
+    road of the tire data, and the peak coefficient of the notes' bound ``v^2 / (2 mu g)`` is
+    :func:`vehdyn.tire.peak_friction` ``(tp, mu) = mu FMx_N / Fz_N``.
     """
-    c = tire.characteristics_at(F_z, tp, mu * tp.Fz_N / tp.FMx_N)
+    c = tire.characteristics_at(F_z, tp, mu)
     return tire.characteristic(s_x, c.dF0x, c.sMx, c.FMx, c.sSx, c.FSx)
 
 
@@ -228,7 +227,12 @@ class PitchPlaneParams(ParamsBase):
     tire1: tire.TMeasyParams = param("", "front tire (TMeasy, longitudinal part used)")
     tire2: tire.TMeasyParams = param("", "rear tire (TMeasy, longitudinal part used)")
     n_tires: float = param("-", "tires per axle", gt=0)
-    mu: float = param("-", "road friction coefficient", gt=0)
+    mu: float = param(
+        "-",
+        "road friction relative to the tires' reference (1 = the tire data's road; peak "
+        "coefficient: vehdyn.tire.peak_friction)",
+        gt=0,
+    )
     omega_B: float = param("rad/s", "regularisation speed of the brake friction torque", gt=0)
     g: float = param("m/s^2", "gravity (the notes use 9.81)", gt=0)
 

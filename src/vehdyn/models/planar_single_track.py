@@ -56,7 +56,12 @@ class PlanarSingleTrackParams:
     i_s: float = param("-", "overall steering ratio delta_sw / delta", gt=0)
     c_S1: float = param("N/rad", "front axle cornering stiffness", gt=0)
     c_S2: float = param("N/rad", "rear axle cornering stiffness", gt=0)
-    mu: float = param("-", "tire-road friction coefficient", gt=0)
+    mu: float = param(
+        "-",
+        "road friction relative to the axle's Coulomb limit F_z (the peak coefficient; "
+        "docs/conventions.md)",
+        gt=0,
+    )
     drive_front: float = param("-", "front share of the drive force", ge=0, le=1)
     brake_front: float = param("-", "front share of the brake force", ge=0, le=1)
     f_R: float = param("-", "rolling resistance coefficient", ge=0)

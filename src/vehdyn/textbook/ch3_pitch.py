@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from vehdyn import tire
 from vehdyn.analysis import pitch as ap
 from vehdyn.control import abs as cabs
 from vehdyn.io.config import load_preset
@@ -96,10 +97,11 @@ def reproduce(rep: Reproduction) -> None:
     # --- braking from 100 km/h
     table = []
     dry_runs = {}
-    for mu in (1.0, 0.5, 0.1):
+    for mu in (1.0, 0.5, 0.1):  # the notes' mu: the peak coefficient of the road
         runs = {}
+        mu_rel = float(tire.relative_friction(mu, car.tire1))  # the model's relative friction
         for enabled in (True, False):
-            p = cabs.braking_params(car.replace(mu=mu), ab.replace(enabled=enabled))
+            p = cabs.braking_params(car.replace(mu=mu_rel), ab.replace(enabled=enabled))
             res, m = cabs.braking_test(p, v0=V0, M_B=M_B, eq=eq)
             label = "ABS" if enabled else "no ABS"
             runs[label] = res
@@ -135,7 +137,7 @@ def reproduce(rep: Reproduction) -> None:
     )
     rep.save_table(
         "ch3_braking",
-        ["mu", "brakes", "kinematics", "x_stop [m]", "v^2/(2 mu g) [m]", "a_mean [m/s^2]",
+        ["mu (peak)", "brakes", "kinematics", "x_stop [m]", "v^2/(2 mu g) [m]", "a_mean [m/s^2]",
          "kappa_front_mean", "kappa_rear_mean", "kappa_peak", "locked share", "pitch max [deg]"],
         table,
         title="Straight braking from 100 km/h, fixed distribution 70 % front (section 3.3.5)",

@@ -14,6 +14,7 @@ Stable API (names will not change; new functions are only added)::
 
     tire.characteristic(s, dF0, sM, FM, sS, FS)             # 1-D curve, Fig. 2.7
     tire.characteristics_at(F_z, p, mu)                     # load/friction-dependent curve values
+    tire.peak_friction(p, mu), tire.relative_friction(mu_peak, p)  # relative <-> peak friction
     tire.static_deflection(F_z, p), tire.contact_length(dr, p.r0)
     tire.camber_slip(omega, gamma, r_D, L, p)               # Eqs. (2.62), (2.66)
     tire.self_aligning_torque(f, L), tire.bore_torque(omega_n, omega, r_D, f, p)
@@ -67,7 +68,9 @@ from vehdyn.tire.params import (
     characteristics_at,
     load_interp_force,
     load_interp_slip,
+    peak_friction,
     radial_coefficients,
+    relative_friction,
 )
 from vehdyn.tire.wheel import WheelForces, wheel_forces
 
@@ -97,7 +100,9 @@ __all__ = [
     "load_interp_slip",
     "nominal_contact_length",
     "normalised_trail",
+    "peak_friction",
     "radial_coefficients",
+    "relative_friction",
     "rolling_radius",
     "rolling_radius_exact",
     "rolling_resistance_torque",

@@ -35,6 +35,7 @@ from typing import Any, NamedTuple
 import jax.numpy as jnp
 import numpy as np
 
+from vehdyn.core.errors import ParameterError
 from vehdyn.core.params import ParamsBase, at, param, parameters
 
 __all__ = [
@@ -44,7 +45,9 @@ __all__ = [
     "characteristics_at",
     "load_interp_force",
     "load_interp_slip",
+    "peak_friction",
     "radial_coefficients",
+    "relative_friction",
 ]
 
 #: Upper limit of the shape factor ``dF0 sM / FM`` of the first branch of the 1-D characteristic;
@@ -315,6 +318,27 @@ def characteristics_at(F_z: Any, p: TMeasyParams, mu: Any = 1.0) -> Characterist
     for name in ("nL0", "sy0", "syE"):
         out[name] = load_interp_slip(q, getattr(p, f"{name}_N"), getattr(p, f"{name}_2N"))
     return Characteristics(**out)
+
+
+def peak_friction(p: TMeasyParams, mu: Any = 1.0, *, direction: str = "x") -> Any:
+    """Peak friction coefficient ``F^M / F_z`` [-] at the nominal load on a road of relative
+    friction ``mu``: ``mu FMx_N / Fz_N`` (``direction="x"``) or ``mu FMy_N / Fz_N`` (``"y"``).
+
+    vehdyn's one friction convention (docs/conventions.md): every road and model friction ``mu``
+    is relative to the tire's reference friction (``mu = 1`` reproduces the tire's data); this is
+    the physical coefficient (force over load) such a ``mu`` gives, the notes' ``mu`` of
+    ``|xdd| <= mu g`` (Eq. (3.17)) and of the stopping distance ``v^2 / (2 mu g)``.
+    """
+    if direction not in _DIRS:
+        raise ParameterError(f"peak_friction: direction = {direction!r}: expected 'x' or 'y'")
+    FM = p.FMx_N if direction == "x" else p.FMy_N
+    return mu * FM / p.Fz_N
+
+
+def relative_friction(mu_peak: Any, p: TMeasyParams, *, direction: str = "x") -> Any:
+    """Relative road friction ``mu`` [-] that gives the peak coefficient ``mu_peak`` [-] at the
+    nominal load (the inverse of :func:`peak_friction`): ``mu_peak Fz_N / FMx_N``."""
+    return mu_peak / peak_friction(p, 1.0, direction=direction)
 
 
 def radial_coefficients(p: TMeasyParams) -> tuple[Any, Any]:

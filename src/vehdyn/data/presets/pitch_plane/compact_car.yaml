@@ -9,7 +9,10 @@ provenance: >
   the slip regularisation speed v_N = 0.5 m/s instead of 0.01 m/s, so that explicit RK4 stays
   stable down to standstill at dt <= 0.2 ms (the slip stiffness grows like 1/(v + v_N)).
   Linear kinematics without anti-dive/anti-squat (dx/dz = 0, dbeta/dz = 0); spring preloads are
-  the static values of Eq. (3.54), so z_1 = z_2 = 0 is the static position.  Not a measured car.
+  the static values of Eq. (3.54), so z_1 = z_2 = 0 is the static position.  Road friction mu
+  relative to the tire's reference (docs/conventions.md): 3800 / 4257.9 = Fz_N / FMx_N of the
+  tire, i.e. the dry road of peak coefficient 1.0 (the value this preset held when the pitch model
+  read mu as absolute; same physics).  Not a measured car.
 params:
   m_A: 1200.0
   Theta_A: 1800.0
@@ -36,6 +39,6 @@ params:
   tire1: &tire {preset: passenger_car_205_55R16, v_N: 0.5}  # the tire preset, one change
   tire2: *tire
   n_tires: 2.0
-  mu: 1.0
+  mu: 0.892458723784025  # relative; peak coefficient mu FMx_N / Fz_N = 1.0
   omega_B: 1.0
   g: 9.81
