@@ -26,6 +26,7 @@ demo: $(STAMP_RUN)
 test: $(STAMP_DEV)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/mypy
 	$(BIN)/python -m pytest -q -n auto
 
 lint: $(STAMP_DEV)
@@ -36,6 +37,8 @@ format: $(STAMP_DEV)
 	$(BIN)/ruff format .
 	$(BIN)/ruff check --fix .
 
+# mypy (from the dev extra) with the project config of pyproject.toml; incremental through its
+# cache (.mypy_cache: a full check ~1 min on 2 cores, a re-check of unchanged files seconds)
 typecheck: $(STAMP_DEV)
 	$(BIN)/mypy
 
@@ -50,4 +53,4 @@ bench: $(STAMP_DEV)
 	$(BIN)/python benchmarks/run.py
 
 clean:
-	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache .ruff_cache site
+	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache .ruff_cache .mypy_cache site

@@ -107,6 +107,7 @@ class Weighting:
             (np.array([0.0, 0.0, w2**2]), np.array([1.0, w2 / _Q_BAND, w2**2]), self.f2),
         ]
         if self.f4 is not None:
+            assert self.Q4 is not None  # validated together with f4
             w4 = 2 * math.pi * self.f4
             den = np.array([1.0 / w4**2, 1.0 / (self.Q4 * w4), 1.0])
             if self.f3 is None:
@@ -115,6 +116,8 @@ class Weighting:
                 num = np.array([0.0, 1.0 / (2 * math.pi * self.f3), 1.0])
             out.append((num, den, self.f4))
         if self.f5 is not None:
+            # validated together with f5
+            assert self.f6 is not None and self.Q5 is not None and self.Q6 is not None
             w5, w6 = 2 * math.pi * self.f5, 2 * math.pi * self.f6
             num = np.array([1.0, w5 / self.Q5, w5**2])
             den = np.array([1.0, w6 / self.Q6, w6**2])

@@ -36,7 +36,9 @@ TABLE_WF = (24.2, 37.7, 59.7, 97.1, 157, 267, 461, 695, 895, 1006, 992, 854, 619
 
 
 def _tables() -> dict[str, tuple[tuple[float, ...], tuple[float, ...]]]:
-    out = {n: (_F, tuple(v / 1000.0 for v in vals)) for n, vals in TABLE.items()}
+    out: dict[str, tuple[tuple[float, ...], tuple[float, ...]]] = {
+        n: (_F, tuple(v / 1000.0 for v in vals)) for n, vals in TABLE.items()
+    }
     out["Wf"] = (_F_WF, tuple(v / 1000.0 for v in TABLE_WF))
     return dict(sorted(out.items()))
 

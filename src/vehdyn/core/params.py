@@ -279,7 +279,7 @@ class ParamsBase:
         self,
         name: str,
         ok: Any,
-        expected: str | Callable[[tuple[int, ...]], str],
+        expected: str | Callable[..., str],
         value: Any = None,
     ) -> None:
         """Element-wise cross-field check: raise for the first element where ``ok`` is False.

@@ -20,10 +20,12 @@ from typing import Any, ClassVar
 
 import jax.numpy as jnp
 
+from vehdyn.core.params import ParamsBase
+
 __all__ = ["ForceElement"]
 
 
-class ForceElement:
+class ForceElement(ParamsBase):
     """Base class of the force laws (see module docstring)."""
 
     N_STATES: ClassVar[int] = 0

@@ -66,7 +66,7 @@ import numpy as np
 from jax import Array
 from jax.typing import ArrayLike
 
-from vehdyn.core.errors import ParameterError
+from vehdyn.core.errors import ConfigError, ParameterError
 from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.kinematics.solver import (
     Mechanism,
@@ -114,9 +114,9 @@ class AntiRollBarGeometry(ParamsBase):
     suspensions; for an arm axle or a twist beam on the arm) or on the axle body (solid axles).
     """
 
-    bar_pivot: Array = param("m", "a point on the bar's axis of rotation (body), left side")
-    lever_end: Array = param("m", "drop-link joint at the end of the left bar lever")
-    link_point: Array = param("m", "drop-link joint on the carrier / arm / axle body")
+    bar_pivot: ArrayLike = param("m", "a point on the bar's axis of rotation (body), left side")
+    lever_end: ArrayLike = param("m", "drop-link joint at the end of the left bar lever")
+    link_point: ArrayLike = param("m", "drop-link joint on the carrier / arm / axle body")
 
     def _validate(self) -> None:
         for name in ("bar_pivot", "lever_end", "link_point"):
@@ -182,13 +182,13 @@ class AxleTable(ParamsBase):
     ds: float = param("m", "wheel-travel grid step", gt=0)
     u0: float = param("m", "first rack-travel grid value (0 for an unsteered axle)")
     du: float = param("m", "rack-travel grid step (1 m, unused, when n_u = 1)", gt=0)
-    data: Array = param("-", "node values and derivatives, (n_s, n_b, n_corners, 9, 4), SI")
-    design_r: Array = param("m", "design wheel-centre position of the left corner")
-    design_rot: Array = param("-", "design carrier rotation R0 of the left corner (3, 3)")
-    kingpin_point: Array = param(
+    data: ArrayLike = param("-", "node values and derivatives, (n_s, n_b, n_corners, 9, 4), SI")
+    design_r: ArrayLike = param("m", "design wheel-centre position of the left corner")
+    design_rot: ArrayLike = param("-", "design carrier rotation R0 of the left corner (3, 3)")
+    kingpin_point: ArrayLike = param(
         "m", "design kingpin (steering axis) point of the left corner; zeros if unsteered"
     )
-    kingpin_axis: Array = param(
+    kingpin_axis: ArrayLike = param(
         "-", "design kingpin unit direction (upwards) of the left corner; zeros if unsteered"
     )
     r_static: float = param("m", "static loaded tire radius of the hardpoint set", gt=0)
@@ -581,6 +581,8 @@ def _kingpin(mech: Mechanism, hp: Any) -> tuple[np.ndarray, np.ndarray]:
 
     dq = jax.jacfwd(f)(0.0)
     v, w = twist(jnp.zeros(6), dq)
+    if mech.kingpin is None:
+        raise ConfigError(f"{mech.name}: the mechanism has no kingpin (not a steered axle)")
     pt, e = mech.kingpin(jnp.zeros(6), hp, v, w)
     e = jnp.where(e[2] < 0.0, -e, e)
     return np.asarray(pt, dtype=float), np.asarray(e / jnp.linalg.norm(e), dtype=float)

@@ -167,7 +167,7 @@ def side_view_pole(point: Array, v_point: Array, omega_y: Array) -> Array:
 
 
 def anti_pitch_percent(
-    tan_theta: Array, wheelbase: Array, h_cg: Array, force_fraction: Array
+    tan_theta: ArrayLike, wheelbase: ArrayLike, h_cg: ArrayLike, force_fraction: ArrayLike
 ) -> Array:
     """Anti-dive / anti-lift / anti-squat [%] from the side-view support angle θ.
 
@@ -180,7 +180,7 @@ def anti_pitch_percent(
     path (jounce positive), ``tan θ = +dx/dz`` on a front axle and ``−dx/dz`` on a rear axle
     (derivation in :func:`vehdyn.kinematics.sweep.with_anti_pitch`, which applies them).
     """
-    return 100.0 * tan_theta * wheelbase / h_cg * force_fraction
+    return 100.0 * jnp.asarray(tan_theta) * wheelbase / h_cg * force_fraction
 
 
 def roll_center_height(p_y: Array, p_z: Array, dp_y: Array, dp_z: Array) -> Array:

@@ -608,7 +608,7 @@ def raise_names(hp: SolidAxleHardpoints) -> None:
     )
 
 
-def _axle_ref(hp: SolidAxleHardpoints) -> Array:
+def _axle_ref(hp: SolidAxleHardpoints | WattAxleHardpoints) -> Array:
     return hp.wheel_center * jnp.array([1.0, 0.0, 1.0])
 
 

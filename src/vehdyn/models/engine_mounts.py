@@ -49,7 +49,7 @@ import numpy as np
 from vehdyn.core.block import Block
 from vehdyn.core.errors import ParameterError
 from vehdyn.core.multibody import solve_spd
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import Signal, SignalLayout
 from vehdyn.core.units import G_NOTES
 from vehdyn.elements.dampers import LinearDamper
@@ -71,7 +71,7 @@ __all__ = [
 
 
 @parameters
-class EngineParams:
+class EngineParams(ParamsBase):
     """Powertrain unit on mounts (see module doc).  ``n`` = number of mounts (3 or 4)."""
 
     m: float = param("kg", "mass of engine and gearbox", gt=0)
@@ -265,8 +265,9 @@ def midsize_engine(*, hydro: bool = False, g: float = G_NOTES) -> EngineParams:
         inertia=np.diag([6.0, 4.5, 6.5]),
         c_E=c_E,
         r_mount=c_E + s,
-        rubber=LinearSpring(c=k, F_0=0.0),
-        damping=LinearDamper(d=0.002 * k),
+        # per-mount, per-direction rates: (3, 3) arrays, broadcast by the laws (typed float)
+        rubber=LinearSpring(c=k, F_0=0.0),  # type: ignore[arg-type]
+        damping=LinearDamper(d=0.002 * k),  # type: ignore[arg-type]
         hydro_law=hm,
         hydro=np.array([1.0 if hydro else 0.0, 0.0, 0.0]),
         e_M=np.array([0.0, -1.0, 0.0]),

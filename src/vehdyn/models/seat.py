@@ -49,7 +49,7 @@ import numpy as np
 
 from vehdyn.core.block import Block
 from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import param, parameters
+from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import Signal, SignalLayout
 from vehdyn.core.units import G_NOTES
 from vehdyn.models.attachment import effective_base_acceleration, to_chassis
@@ -76,7 +76,7 @@ HORIZONTAL = ("lower", "upper")
 
 
 @parameters
-class OccupantParams:
+class OccupantParams(ParamsBase):
     """Seated occupant as a 4-mass vertical chain (default data: [BR98], see module doc)."""
 
     m1: float = param("kg", "head and neck", gt=0)
@@ -98,7 +98,7 @@ class OccupantParams:
 
 
 @parameters
-class SeatParams:
+class SeatParams(ParamsBase):
     """Seat cushion, backrest and bolsters with an occupant (see module doc)."""
 
     occupant: OccupantParams = param("", "seated occupant")

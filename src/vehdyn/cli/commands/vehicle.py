@@ -46,6 +46,7 @@ def run(args: argparse.Namespace) -> int:
         eq = veh.static_equilibrium(veh.MODEL, p)
         import jax
 
+        assert veh.MODEL.output_fn is not None  # the vehicle model has outputs
         y = jax.jit(veh.MODEL.output_fn)(0.0, eq["x0"], eq["inputs"], p)
         Fz = np.asarray(y["F_z"])
         c = data.chassis
