@@ -97,12 +97,6 @@ def _sources() -> dict[str, Any]:
     if _CACHE:
         return _CACHE
     scen = {p.stem: _yaml(p) for p in sorted(_data("scenarios").glob("*.yaml"))}
-    # KNOWN GAP (issue 19, open): the full-vehicle scenario format (io/vehicle_scenario.py) does
-    # not check input values against plausible ranges yet (a 1e300 steering angle runs), so its
-    # files are left out of the fuzz until it does
-    scen = {
-        k: v for k, v in scen.items() if not (isinstance(v, dict) and v.get("model") == "vehicle")
-    }
     presets = {
         f"{d.name}/{p.stem}": (d.name, _yaml(p))
         for d in sorted(_data("presets").iterdir())
@@ -232,10 +226,11 @@ def yaml_case(rng: random.Random) -> Case:
     """A scenario, preset or kinematics file with one value, type or structure corrupted."""
     src = _sources()
     pick = rng.randrange(3)
+    extra: dict[str, bytes] = {}  # further files the case needs, unmutated
     if pick == 0:  # a scenario: built-in, or synthesised from a model's preset
         bases = [("scenario", d) for d in src["scenarios"].values()]
         for group, doc in src["presets"].values():
-            if group == "vehicle":  # the vehicle scenario format has no params: (see above)
+            if group == "vehicle":  # the vehicle scenario format has no params: (pick 1 below)
                 continue
             sc = _scenario_from_preset(group, doc, src["models"])
             if sc is not None:
@@ -247,7 +242,14 @@ def yaml_case(rng: random.Random) -> Case:
         name = "p.yaml"
         if group == "tire":
             argv = ["tire", "check", "--params", "p.yaml"]
-        elif group in src["models"] and group != "vehicle":  # vehicle: no params: format
+        elif group == "vehicle":  # a vehicle file, run from a vehicle scenario that names it
+            scen = next(
+                d for d in src["scenarios"].values()
+                if isinstance(d, dict) and d.get("model") == "vehicle"
+            )  # fmt: skip
+            extra = {"s.yaml": _dump({**scen, "vehicle": "p.yaml"})}
+            argv = ["run", "s.yaml", "--out", "out"]
+        elif group in src["models"]:
             base = _scenario_from_preset(group, base, src["models"])
             name, argv = "s.yaml", ["run", "s.yaml", "--out", "out"]
         else:
@@ -277,12 +279,16 @@ def yaml_case(rng: random.Random) -> Case:
         except LookupError:
             doc, key = copy.deepcopy(base), None
             data, key, kind = _structural(rng, _dump(doc))
-            return Case(kind, argv, {name: data}, key=key, api=api)
+            return Case(kind, argv, {**extra, name: data}, key=key, api=api)
         return Case(
-            f"yaml-value[{label.split('/')[0]}]", argv, {name: _dump(doc)}, key=key, api=api
+            f"yaml-value[{label.split('/')[0]}]",
+            argv,
+            {**extra, name: _dump(doc)},
+            key=key,
+            api=api,
         )
     data, key, kind = _structural(rng, _dump(base))
-    return Case(kind, argv, {name: data}, key=key, api=api)
+    return Case(kind, argv, {**extra, name: data}, key=key, api=api)
 
 
 # CLI: (base argv, numeric options with a valid value each, whether the command writes --out)

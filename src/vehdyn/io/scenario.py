@@ -228,7 +228,7 @@ def _pydantic_message(err: pydantic.ValidationError, source: str, allowed: dict[
 def _is_tag(part: Any) -> bool:
     """pydantic's union-member tags in an error location ('float', '_InputSpec', ...)."""
     return isinstance(part, str) and (
-        part.startswith(("float", "_InputSpec", "constrained-float")) or not part.isidentifier()
+        part.startswith(("float", "_InputSpec", "_Spec", "constrained-float")) or not part.isidentifier()
     )
 
 
@@ -312,7 +312,13 @@ def _load(
     if raw.get("model") == "vehicle":  # the full vehicle: equilibrium start, structured inputs
         from vehdyn.io.vehicle_scenario import load_vehicle_scenario
 
-        return load_vehicle_scenario(raw, path)
+        return load_vehicle_scenario(
+            raw,
+            path,
+            max_steps=max_steps,
+            max_result_bytes=max_result_bytes,
+            allow_out_of_range=allow_out_of_range,
+        )
     try:
         doc = _ScenarioFile.model_validate(raw)
     except pydantic.ValidationError as err:
