@@ -91,7 +91,7 @@ def test_bad_x0_inputs_params() -> None:
         simulate(OSCILLATOR, P, X0, None, **KW)
     with pytest.raises(SimulationError, match="expected OscParams"):
         simulate(OSCILLATOR, BlowUpParams(k=1.0), X0, {"F": 0.0}, **KW)
-    with pytest.raises(SimulationError, match="NaN"):
+    with pytest.raises(SimulationError, match=r"x0\.z = nan: expected a finite number"):
         simulate(OSCILLATOR, P, [np.nan, 0.0], {"F": 0.0}, **KW)
 
 
@@ -211,3 +211,26 @@ def test_jit_of_user_cost_over_simulate() -> None:
         return jnp.sum(res["z"] ** 2)
 
     assert np.isfinite(float(cost(100.0)))
+
+
+@pytest.mark.parametrize(
+    "x0",
+    [
+        {"z": 0.01, "v": float("nan")},
+        [0.01, float("inf")],
+        np.array([0.01, float("nan")]),
+        jnp.array([0.01, float("nan")]),
+    ],
+    ids=["mapping", "list", "numpy", "jax"],
+)
+def test_non_finite_x0_is_a_one_line_error_naming_the_state(x0) -> None:
+    """Not a divergence reported at t = dt: refused before the run, naming the state."""
+    with pytest.raises(
+        SimulationError, match=r"^model 'oscillator': x0\.v = (nan|inf): expected a finite number$"
+    ):
+        simulate(OSCILLATOR, P, x0, {"F": 0.0}, **KW)
+    with pytest.raises(SimulationError, match=r"x0\.v = (nan|inf)"):
+        simulate(OSCILLATOR, P, x0, {"F": 0.0}, method="reference", **KW)
+    bx0 = np.array([[0.01, 0.0], [0.01, 0.0], [float("nan"), 0.0]])
+    with pytest.raises(SimulationError, match=r"x0\.z = nan \(variant \(2,\)\)"):
+        simulate_batch(OSCILLATOR, P, bx0, {"F": 0.0}, batch_x0=True, **KW)

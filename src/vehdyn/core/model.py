@@ -97,6 +97,21 @@ class Model:
                 f"model {self.name!r}: x0 has shape {arr.shape}, expected (..., {self.n_states}) "
                 f"for states {', '.join(self.states.names)}"
             )
-        if not bool(np.all(np.isfinite(np.asarray(arr)))):
-            raise SimulationError(f"model {self.name!r}: x0 contains NaN or inf")
+        self.check_finite_x0(np.asarray(arr))
         return arr
+
+    def check_finite_x0(self, x0v: Any) -> None:
+        """One-line :class:`SimulationError` naming the first non-finite entry of ``x0v``
+        ``(..., n_x)`` (and its variant index for a batch)."""
+        x0v = np.asarray(x0v)
+        bad = ~np.isfinite(x0v)
+        if not bad.any():
+            return
+        idx = np.argwhere(bad)[0]
+        names = self.states.flat_names
+        col = int(idx[-1])
+        name = names[col] if col < len(names) else str(col)
+        where = f" (variant {tuple(int(i) for i in idx[:-1])})" if idx.size > 1 else ""
+        raise SimulationError(
+            f"model {self.name!r}: x0.{name} = {x0v[tuple(idx)]}{where}: expected a finite number"
+        )

@@ -542,10 +542,12 @@ def _state_vector(model: Model, x0: Any) -> Any:
     if isinstance(x0, np.ndarray) and x0.dtype == np.float64:
         if x0.ndim == 0 or x0.shape[-1] != model.n_states:
             return model.state_vector(x0)  # its error message
-        if not np.all(np.isfinite(x0)):
-            raise SimulationError(f"model {model.name!r}: x0 contains NaN or inf")
+        model.check_finite_x0(x0)
         return x0  # no device transfer here: the compiled call takes NumPy arrays directly
-    return model.state_vector(x0)
+    x0v = model.state_vector(x0)
+    if not _is_traced(x0v):
+        model.check_finite_x0(x0v)
+    return x0v
 
 
 def _batch_size(name: str, tree: Any) -> int:
