@@ -154,3 +154,27 @@ def test_chapter6_reproduction(tmp_path):
     # fitted from one 1 km realisation: the PSD estimate scatters by a few per cent
     assert float(rows["fitted waviness w"]["computed"]) == pytest.approx(2.0, abs=0.1)
     assert (tmp_path / "fig6_4_track_irregularities.png").is_file()
+
+
+def _sine_csv(path, wavelength, amplitude=0.01, n=2000, ds=0.05):
+    s = ds * np.arange(n)
+    z = amplitude * np.sin(2 * np.pi * s / wavelength)
+    path.write_text("s,z\n" + "".join(f"{a:.2f},{b:.6f}\n" for a, b in zip(s, z, strict=True)))
+    return path
+
+
+@pytest.mark.parametrize("wavelength", [0.3, 0.5, 10.0])
+def test_inspect_accepts_periodic_profiles(tmp_path, capsys, wavelength):
+    """A washboard (short wavelength: PSD rising over the fit band, fitted w < 0) is a valid
+    profile: inspected, its line fit reported and classified with w = 2, never refused."""
+    f = _sine_csv(tmp_path / "p.csv", wavelength)
+    assert main(["road", "inspect", str(f)]) == 0
+    out = capsys.readouterr().out
+    assert "ISO 8608 class" in out
+    assert ("rising with the frequency" in out) == (wavelength < 1.0)
+
+
+def test_inspect_accepts_a_flat_profile(tmp_path, capsys):
+    f = _sine_csv(tmp_path / "flat.csv", 1.0, amplitude=0.0)
+    assert main(["road", "inspect", str(f)]) == 0
+    assert "no PSD fit" in capsys.readouterr().out

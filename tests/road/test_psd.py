@@ -116,3 +116,20 @@ def test_estimate_psd_normalisation_parseval():
     # Hann window: the line's power is spread over a few bins, the sum keeps it (0.5 %)
     assert np.sum(sz) * d_om == pytest.approx(a**2 / 2, rel=5e-3)
     assert om[np.argmax(sz)] == pytest.approx(2 * np.pi / 3.7, abs=d_om)
+
+
+def test_fit_of_a_rising_psd():
+    """A PSD rising with the frequency (periodic short-wavelength profile): the line fit gives
+    its negative slope exactly; fit_psd refuses it as a road of Eq. (6.9) in one line naming the
+    slope, and fits S0 with w given."""
+    from vehdyn.core.errors import ParameterError
+    from vehdyn.road.psd import OMEGA0, fit_psd, fit_psd_line
+
+    om = np.linspace(1.0, 30.0, 200)
+    s = 1e-6 * (om / OMEGA0) ** 3.0  # S0 = 1e-6, w = -3: exact power law
+    S0, w = fit_psd_line(om, s, (2.0, 20.0))
+    assert pytest.approx(1e-6, rel=1e-10) == S0  # lstsq of exact data: rounding only
+    assert w == pytest.approx(-3.0, rel=1e-10)
+    with pytest.raises(ParameterError, match=r"fitted w = -3\b.*w > 0"):
+        fit_psd(om, s, (2.0, 20.0))
+    assert float(fit_psd(om, s, (2.0, 20.0), w=2.0).w) == 2.0

@@ -38,6 +38,7 @@ __all__ = [
     "band_mean_square",
     "estimate_psd",
     "fit_psd",
+    "fit_psd_line",
     "gd0_to_s0",
     "iso_class_gd0",
     "iso_class_limits",
@@ -188,26 +189,60 @@ def octave_bands(omega_min: float, omega_max: float) -> list[tuple[float, float]
     return bands
 
 
-def fit_psd(omega: Any, s: Any, band: Sequence[float], *, w: float | None = None) -> RoughnessPSD:
-    """Least-squares fit of Eq. (6.9) in log-log coordinates over ``band`` [rad/m].
+def fit_psd_line(omega: Any, s: Any, band: Sequence[float]) -> tuple[float, float]:
+    """``(S0 [m^3], w [-])`` of the weighted least-squares line of Eq. (6.9) in log-log
+    coordinates over ``band`` [rad/m], whatever its slope.
 
-    Frequencies are weighted so that every octave counts equally (weight ``1/Ω``, since the
-    estimate's bins are equally spaced).  With ``w`` given only ``S0`` is fitted (ISO 8608
-    classification uses ``w = 2``).
+    A profile's PSD need not fall with the frequency: a periodic profile of short wavelength (a
+    washboard, cobblestones) concentrates its power at high ``Ω`` and gives ``w <= 0``, which no
+    :class:`RoughnessPSD` admits (Eq. (6.9) describes random roads).  :func:`fit_psd` builds the
+    road model from this line where it is one.
     """
     omega = np.asarray(omega, float)
     s = np.asarray(s, float)
     sel = (omega >= band[0]) & (omega <= band[1]) & (s > 0)
     if np.count_nonzero(sel) < 3:
         raise ParameterError(
-            f"fit band = ({band[0]:.4g}, {band[1]:.4g}) [rad/m]: expected at least 3 PSD bins in it"
+            f"fit band = ({band[0]:.4g}, {band[1]:.4g}) [rad/m]: expected at least 3 PSD bins "
+            "with power in it"
         )
     x = np.log(omega[sel] / OMEGA0)
     y = np.log(s[sel])
     wt = 1.0 / omega[sel]
+    a = np.vstack([np.ones_like(x), -x]).T * np.sqrt(wt)[:, None]
+    coef, *_ = np.linalg.lstsq(a, y * np.sqrt(wt), rcond=None)
+    return float(np.exp(coef[0])), float(coef[1])
+
+
+def fit_psd(omega: Any, s: Any, band: Sequence[float], *, w: float | None = None) -> RoughnessPSD:
+    """Least-squares fit of Eq. (6.9) in log-log coordinates over ``band`` [rad/m].
+
+    Frequencies are weighted so that every octave counts equally (weight ``1/Ω``, since the
+    estimate's bins are equally spaced).  With ``w`` given only ``S0`` is fitted (ISO 8608
+    classification uses ``w = 2``; this works for any profile with power in the band).  Without
+    ``w``, a PSD that does not fall over the band (fitted ``w <= 0``, e.g. a periodic profile of
+    short wavelength) is not a road of Eq. (6.9): the one-line error names the fitted slope;
+    :func:`fit_psd_line` gives the line itself.
+    """
     if w is None:
-        a = np.vstack([np.ones_like(x), -x]).T * np.sqrt(wt)[:, None]
-        coef, *_ = np.linalg.lstsq(a, y * np.sqrt(wt), rcond=None)
-        return RoughnessPSD(S0=float(np.exp(coef[0])), w=float(coef[1]))
+        S0, w_fit = fit_psd_line(omega, s, band)
+        if not w_fit > 0.0:
+            raise ParameterError(
+                f"fit band = ({band[0]:.4g}, {band[1]:.4g}) [rad/m]: the PSD does not fall with "
+                f"the frequency there (fitted w = {w_fit:.4g}), so it is no road of Eq. (6.9) "
+                "(w > 0); use fit_psd_line for the line, or fit with w given"
+            )
+        return RoughnessPSD(S0=S0, w=w_fit)
+    omega = np.asarray(omega, float)
+    s = np.asarray(s, float)
+    sel = (omega >= band[0]) & (omega <= band[1]) & (s > 0)
+    if np.count_nonzero(sel) < 3:
+        raise ParameterError(
+            f"fit band = ({band[0]:.4g}, {band[1]:.4g}) [rad/m]: expected at least 3 PSD bins "
+            "with power in it"
+        )
+    x = np.log(omega[sel] / OMEGA0)
+    y = np.log(s[sel])
+    wt = 1.0 / omega[sel]
     ln_s0 = np.sum(wt * (y + w * x)) / np.sum(wt)
     return RoughnessPSD(S0=float(np.exp(ln_s0)), w=float(w))

@@ -327,7 +327,7 @@ def _psd_of(data: dict[str, Any], segment: float | None) -> tuple[np.ndarray, np
 def _inspect(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from vehdyn.road.psd import fit_psd, iso_class_of, octave_bands
+    from vehdyn.road.psd import fit_psd, fit_psd_line, iso_class_of, octave_bands
 
     data = _load(args.file, args.missing)
     lines = data["lines"]
@@ -336,16 +336,21 @@ def _inspect(args: argparse.Namespace) -> int:
     hi = min(om[-1] / 2, 2 * np.pi * 5.0)
     if not lo < hi:
         raise ConfigError(f"road inspect {args.file}: road too short to estimate its PSD")
-    fit = fit_psd(om, s, (lo, hi))
-    fit2 = fit_psd(om, s, (lo, hi), w=2.0)
     rms = float(np.sqrt(np.mean((lines - lines.mean(axis=-1, keepdims=True)) ** 2)))
     print(
         f"{args.file}: {data['kind']}, spacing {data['ds']:g} m, length {data['s'][-1] - data['s'][0]:g} m"
     )
     print(f"  rms {1e3 * rms:.3f} mm, mean {1e3 * float(lines.mean()):.3f} mm")
-    print(
-        f"  fit over {lo:.3g} ... {hi:.3g} rad/m: S0 = {float(fit.S0):.4g} m^3, w = {float(fit.w):.3f}"
+    sel = (om >= lo) & (om <= hi) & (s > 0)
+    if np.count_nonzero(sel) < 3:  # a flat (constant) profile: valid, nothing to fit
+        print(f"  no roughness over {lo:.3g} ... {hi:.3g} rad/m (PSD zero): no PSD fit, no class")
+        return 0
+    S0_fit, w_fit = fit_psd_line(om, s, (lo, hi))
+    note = (
+        "" if w_fit > 0 else " (PSD rising with the frequency: periodic? not a road of Eq. (6.9))"
     )
+    print(f"  fit over {lo:.3g} ... {hi:.3g} rad/m: S0 = {S0_fit:.4g} m^3, w = {w_fit:.3f}{note}")
+    fit2 = fit_psd(om, s, (lo, hi), w=2.0)
     print(
         f"  with w = 2: S0 = {float(fit2.S0):.4g} m^3, Gd(n0) = {fit2.gd0:.4g} m^3 -> ISO 8608 class {iso_class_of(fit2.gd0)}"
     )
