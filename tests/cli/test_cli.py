@@ -66,3 +66,83 @@ def test_console_script_entry_point() -> None:
     )
     assert proc.returncode == 0
     assert "figures" in proc.stdout
+
+
+def test_ctrl_c_during_a_long_run_exits_130_and_leaves_nothing(tmp_path: Path) -> None:
+    """SIGINT while ``vehdyn run`` computes (a compiled call that would take minutes): one clear
+    line, exit code 130 at once, no output folder and no temporary folder left behind."""
+    import os
+    import signal
+    import time
+
+    sc = tmp_path / "long.yaml"
+    sc.write_text(
+        "model: single_track_lag\npreset: compact_car\n"
+        "x0: {v_y: 0.0, r: 0.0, F_y1: 0.0, F_y2: 0.0}\n"
+        "inputs: {delta: 0.01}\n"
+        # 1e9 steps: minutes of computing on any machine; the result stays small
+        "simulation: {t_end: 1000000.0, dt: 0.001, method: rk4, save_every: 1000000}\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2] / "src")}
+    cmd = [sys.executable, "-c", "from vehdyn.cli import console_main; console_main()"]
+    cmd += [
+        "--no-cache",
+        "run",
+        str(sc),
+        "--out",
+        str(tmp_path / "out"),
+        "--max-steps",
+        "2000000000",
+    ]
+    proc = subprocess.Popen(
+        cmd, cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        deadline = time.monotonic() + 120.0  # start-up and loading on a busy 2-core machine
+        while not list(tmp_path.glob(".out.*.partial")):  # the run is under way
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "the run did not start"
+            time.sleep(0.05)
+        time.sleep(4.0)  # past the compilation (~2 s), inside the compiled loop
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=30)
+        reaction = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, (out, err)
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert lines == ["vehdyn run: interrupted (Ctrl-C); no output was written or moved into place"]
+    assert reaction < 10.0  # at once, not after the run (minutes)
+    assert not (tmp_path / "out").exists()
+    assert not list(tmp_path.glob(".out.*"))  # the temporary folder is removed too
+
+
+def test_exists_messages_name_the_cli_option(tmp_path: Path, capsys) -> None:
+    """An existing output is refused naming ``--overwrite`` (the CLI's option), not only the
+    Python keyword; no message in the package says "pass overwrite=True" first."""
+    import re
+
+    src = Path(__file__).resolve().parents[2] / "src" / "vehdyn"
+    offenders = [
+        f"{p.relative_to(src)}:{i}"
+        for p in src.rglob("*.py")
+        for i, line in enumerate(p.read_text().splitlines(), 1)
+        if re.search(r"pass overwrite=True|use overwrite=True", line)
+    ]
+    assert offenders == []
+    road = tmp_path / "r.csv"
+    argv = ["road", "generate", "--class", "A", "--length", "20", "--out", str(road)]
+    assert main(argv) == 0
+    capsys.readouterr()
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--overwrite" in err, err
+    assert "\n" not in err, err
+    (tmp_path / "o").mkdir()
+    (tmp_path / "o" / "x").write_text("x")
+    assert main(["run", "step_steer", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "pass --overwrite" in err, err
+    assert "\n" not in err, err

@@ -6,6 +6,6 @@ and one line on stderr (``--debug`` shows the traceback); nothing is overwritten
 ``--overwrite``.
 """
 
-from vehdyn.cli.main import main
+from vehdyn.cli.main import console_main, main
 
-__all__ = ["main"]
+__all__ = ["console_main", "main"]

@@ -13,6 +13,7 @@ import argparse
 import contextlib
 import importlib
 import logging
+import os
 import pkgutil
 import sys
 from collections.abc import Sequence
@@ -113,7 +114,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{where}: error: out of memory (choose a smaller problem)", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"{where}: interrupted; no output was moved into place", file=sys.stderr)
+        print(
+            f"{where}: interrupted (Ctrl-C); no output was written or moved into place",
+            file=sys.stderr,
+        )
         return 130
     except Exception as exc:  # a bug: one line, the traceback with --debug
         if args.debug:
@@ -153,5 +157,24 @@ def _os_message(exc: OSError) -> str:
     return f"{where}: {exc.strerror}" if where and exc.strerror else str(exc)
 
 
+def console_main() -> None:
+    """Entry point of the ``vehdyn`` script: :func:`main`, then exit with its status.
+
+    After a Ctrl-C (status 130) a computation may still run in a worker thread
+    (:func:`vehdyn.cli.progress.interruptible`); the process then ends at once, without waiting
+    for it (its temporary output is already removed).
+    """
+    try:
+        rc = main()
+    except KeyboardInterrupt:  # before main's own handler (start-up)
+        print("vehdyn: interrupted (Ctrl-C)", file=sys.stderr)
+        rc = 130
+    if rc == 130:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
+    sys.exit(rc)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    console_main()

@@ -79,7 +79,9 @@ def export_fmu(
     if out.suffix != ".fmu":
         raise ConfigError(f"FMU output {out}: expected a file name ending in .fmu")
     if out.exists() and not overwrite:
-        raise ConfigError(f"file {out} exists; pass overwrite=True (--overwrite) to replace it")
+        raise ConfigError(
+            f"file {out} exists; pass --overwrite (overwrite=True in Python) to replace it"
+        )
     description = ""
     h = None
     if isinstance(target, Model) or _is_model_name(target):
