@@ -117,7 +117,9 @@ class Weighting:
             out.append((num, den, self.f4))
         if self.f5 is not None:
             # validated together with f5
-            assert self.f6 is not None and self.Q5 is not None and self.Q6 is not None
+            assert self.f6 is not None
+            assert self.Q5 is not None
+            assert self.Q6 is not None
             w5, w6 = 2 * math.pi * self.f5, 2 * math.pi * self.f6
             num = np.array([1.0, w5 / self.Q5, w5**2])
             den = np.array([1.0, w6 / self.Q6, w6**2])

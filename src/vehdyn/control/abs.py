@@ -57,12 +57,12 @@ import jax.numpy as jnp
 import numpy as np
 
 import vehdyn
+from vehdyn import tire
 from vehdyn.analysis.pitch import rolling_state
 from vehdyn.core.block import Block, compose
 from vehdyn.core.params import ParamsBase, at, param, parameters
 from vehdyn.core.signals import Signal, SignalLayout
 from vehdyn.core.units import G_NOTES
-from vehdyn import tire
 from vehdyn.models import pitch_plane as pp
 
 __all__ = [

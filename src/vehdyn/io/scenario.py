@@ -228,7 +228,8 @@ def _pydantic_message(err: pydantic.ValidationError, source: str, allowed: dict[
 def _is_tag(part: Any) -> bool:
     """pydantic's union-member tags in an error location ('float', '_InputSpec', ...)."""
     return isinstance(part, str) and (
-        part.startswith(("float", "_InputSpec", "_Spec", "constrained-float")) or not part.isidentifier()
+        part.startswith(("float", "_InputSpec", "_Spec", "constrained-float"))
+        or not part.isidentifier()
     )
 
 
