@@ -172,6 +172,21 @@ def test_abs_slip_below_peak(runs, mu):
     assert m["kappa_peak"] < m["kappa2_mean"] < 0
 
 
+def test_runs_end_at_standstill(runs):
+    """The stop is an event (issue 17): located within the step where the speed crosses v_stop,
+    the run ends there -- no samples of a stopped car creeping on or rolling back."""
+    for key, (res, m) in runs.items():
+        assert int(res.status) == 1, key
+        n = int(res.n_valid)
+        v = np.asarray(res["vehicle.xd_A"])
+        assert np.all(v[:n] >= 0.05), key  # up to the event: still moving forward
+        assert m["t_stop"] == pytest.approx(float(np.asarray(res.t_event)[0]), abs=0.0)
+        assert m["t_stop"] < 30.0, key  # before t_end
+        # samples after the event hold the state at the event (speed = v_stop to the solver's
+        # bisection precision), never negative
+        assert np.all(np.abs(v[n:] - 0.05) < 1e-6), key
+
+
 def test_without_abs_wheels_lock(runs):
     _, m = runs[1.0, True]
     _, m_off = runs[1.0, False]
@@ -205,9 +220,12 @@ def test_composition_reproduces_the_hand_written_loop(runs):
 def test_relative_friction_convention_keeps_the_physics(runs):
     """The pitch model's ``mu`` became relative to the tire's reference (docs/conventions.md);
     the peak coefficients MUS converted by ``tire.relative_friction`` give the stopping distances
-    of the former absolute convention (same values as above, measured before the change) to
-    1e-9: the conversion only moves the rounding of ``mu Fz_N / FMx_N`` (measured: equal to
-    ~1e-14)."""
+    of the former absolute convention (same values as above, measured before the change, at the
+    first saved sample below v_stop).  The stop is now the located event: it comes before that
+    sample by less than one save interval, 25 dt = 5 ms at < v_stop = 0.05 m/s, i.e. < 0.25 mm
+    (6e-6 of the dry 43.9 m); 1e-5 allows that and nothing else (the conversion itself only
+    moves the rounding of ``mu Fz_N / FMx_N``)."""
     for key, x_stop in HAND_WRITTEN_X_STOP.items():
-        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-9), key
+        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-5), key
+        assert runs[key][1]["x_stop"] <= x_stop + 1e-9, key  # the event is not later
         assert runs[key][1]["x_bound"] == pytest.approx(V0**2 / (2 * key[0] * 9.81), rel=1e-12)

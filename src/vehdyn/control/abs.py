@@ -60,6 +60,7 @@ import vehdyn
 from vehdyn import tire
 from vehdyn.analysis.pitch import rolling_state
 from vehdyn.core.block import Block, compose
+from vehdyn.core.events import StopWhen
 from vehdyn.core.params import ParamsBase, at, param, parameters
 from vehdyn.core.signals import Signal, SignalLayout
 from vehdyn.core.units import G_NOTES
@@ -450,8 +451,11 @@ def braking_test(
     ``t_end`` defaults to whole seconds enough for a mean deceleration of ``0.35 mu g``; the
     step ``dt`` = 0.2 ms keeps RK4 stable down to standstill (tire slip stiffness ~ 1/(v+v_N)).
 
-    Returns the result and the figures of merit: stopping time and distance (first sample with
-    speed ``< v_stop``), mean deceleration ``v0^2 / (2 x_stop)``, the bound ``v0^2 / (2 mu g)``,
+    The run ends at standstill: a :class:`~vehdyn.core.events.StopWhen` event on the speed
+    falling below ``v_stop`` (located within the step; the result's samples after it hold the
+    state there, ``res.n_valid`` counts those before).
+
+    Returns the result and the figures of merit: stopping time and distance (at the event), mean deceleration ``v0^2 / (2 x_stop)``, the bound ``v0^2 / (2 mu g)``,
     the mean brake slips ``kappa_i = (R phid_Ri - v) / v`` (in [-1, 0]) while the vehicle is
     faster than ``v_min`` and the brake slip of the tire's force peak at the nominal load
     (``kappa_peak = -s_M / (1 + s_M)``, the TMeasy slip ``s_M`` of Eq. (2.51) converted), the
@@ -465,22 +469,31 @@ def braking_test(
         t_end = float(np.ceil(v0 / (0.35 * mu_peak * g)) + 1.0)
     x0 = initial_state(p, v0, eq)
     u = {"M_B": M_B, "vehicle.M_A1": 0.0, "vehicle.M_A2": 0.0}
-    res = vehdyn.simulate(MODEL, p, x0, u, t_end=t_end, dt=dt, save_every=save_every)
-    t = np.asarray(res.t)
-    v = np.asarray(res["vehicle.xd_A"])
+    # the run ends at standstill (the event located within the step), not at t_end: a stopped
+    # car with the brake's regularised friction would creep on (issue 17)
+    stop = StopWhen("vehicle.xd_A", below=v_stop)
+    res = vehdyn.simulate(
+        MODEL, p, x0, u, t_end=t_end, dt=dt, save_every=save_every, stop_when=stop
+    )
+    n_ok = int(res.n_valid) if res.n_valid is not None else len(res.t)  # samples up to the stop
+    t = np.asarray(res.t)[:n_ok]
+    v = np.asarray(res["vehicle.xd_A"])[:n_ok]
     x = np.asarray(res["vehicle.x_A"])
-    stopped = np.nonzero(v < v_stop)[0]
-    k = int(stopped[0]) if stopped.size else len(t) - 1
-    x_stop = float(x[k] - x[0])
-    fast = (v > float(p.abs.law.v_min)) & (np.arange(len(t)) <= k)
+    stopped = bool(np.isfinite(np.asarray(res.t_event)[0]))
+    # at the event: the samples after it hold the state there (vehdyn.core.events)
+    x_stop = float((x[n_ok] if n_ok < len(x) else x[-1]) - x[0])
+    t_stop = float(np.asarray(res.t_event)[0]) if stopped else float(t[-1])
+    fast = v > float(p.abs.law.v_min)
     R = float(p.vehicle.R)
     vs = np.maximum(v, 1e-3)
-    kappa = [(R * np.asarray(res[f"vehicle.{n}"]) - v) / vs for n in ("phid_R1", "phid_R2")]
+    kappa = [
+        (R * np.asarray(res[f"vehicle.{name}"])[:n_ok] - v) / vs for name in ("phid_R1", "phid_R2")
+    ]
     locked = (kappa[0] < -0.95) | (kappa[1] < -0.95)  # wheel speed below 5 % of the vehicle's
     s_M = float(tp.sMx_N) * mu  # peak slip at F_z^N (TMeasy scales s_M with the friction)
     metrics = {
-        "stopped": bool(stopped.size),
-        "t_stop": float(t[k]),
+        "stopped": stopped,
+        "t_stop": t_stop,
         "x_stop": x_stop,
         "x_bound": v0**2 / (2.0 * mu_peak * g),
         "a_mean": v0**2 / (2.0 * x_stop) if x_stop > 0 else float("nan"),
