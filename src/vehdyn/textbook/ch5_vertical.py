@@ -411,6 +411,52 @@ def _optimisation_figures(rep: Any, results: dict[str, Any]) -> None:
         kind="computed",
         source=src,
     )
+    # the three statements of issue 17 (investigated: docs/vertical.md, "Statements of 5.3.5")
+    t56 = {(k, ll): r for k, ll, r in results["5.6"]}
+    rep.add(
+        "G_K2 worsens comfort and safety (table 5.5 vs 5.3, all rows)",
+        computed=float(
+            all(t55[k].comfort > t53[k].comfort and t55[k].safety > t53[k].safety for k in t53)
+        ),
+        reference=1,
+        unit="-",
+        kind="computed",
+        source=src + "; 'the judging numbers ... have worsened' (5.3.5.3)",
+    )
+
+    def _share_below(rows_a: dict[Any, Any], rows_b: dict[Any, Any]) -> float:
+        pairs = [(rows_a[k].comfort, rows_b[k].comfort) for k in rows_b]
+        pairs += [(rows_a[k].safety, rows_b[k].safety) for k in rows_b]
+        return float(np.mean([a < b for a, b in pairs]))
+
+    def _printed(name: str) -> dict[Any, Any]:
+        return {
+            (r[0], r[1]): type("Row", (), {"comfort": r[7], "safety": r[8]})
+            for r in NOTES_TABLES[name]
+        }
+
+    rep.add(
+        "share of comfort and safety parts of table 5.6 below table 5.3 ('in most cases')",
+        computed=_share_below(t56, t53),
+        reference=_share_below(_printed("5.6"), _printed("5.3")),  # 9 of 12 in the notes
+        unit="-",
+        kind="computed",
+        source="section 5.3.5.3 (reference: the share in the notes' printed tables); "
+        "vehdyn's track: not the optimiser (multi-start: docs/vertical.md)",
+    )
+    t54_p5 = {key: t54[key].p["p5"] for key in t54}
+    linear_only_on_3 = all((t54_p5[k, ll] < 0.05) == (k == 3) for k, ll in t54_p5)
+    rep.add(
+        "linear spring (p5 = 0) only on profile 3, strongly progressive (p5 > 0.5) on 1 and 2 "
+        "(table 5.4)",
+        computed=float(linear_only_on_3 and all(t54_p5[k, ll] > 0.5 for k, ll in t54_p5 if k < 3)),
+        reference=1,
+        unit="-",
+        kind="computed",
+        source="section 5.3.5.2, Fig. 5.6; p5 on track 3: "
+        + ", ".join(f"{ll} {t54_p5[3, ll]:.3f}" for ll in ("+", "-"))
+        + " (vehdyn's track: not the optimiser, docs/vertical.md)",
+    )
 
 
 def _cross_check(rep: Any, results: dict[str, Any]) -> None:
