@@ -61,6 +61,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn import tire
+from vehdyn.core.errors import ParameterError
 from vehdyn.core.model import Model
 from vehdyn.core.multibody import RigidBody, body, generalized_accelerations, solve_small
 from vehdyn.core.params import ParamsBase, param, parameters
@@ -189,8 +190,13 @@ def longitudinal_force(s_x: Any, F_z: Any, mu: Any, tp: tire.TMeasyParams) -> An
     road of the tire data, and the peak coefficient of the notes' bound ``v^2 / (2 mu g)`` is
     :func:`vehdyn.tire.peak_friction` ``(tp, mu) = mu FMx_N / Fz_N``.
     """
+    if tp.low_speed != "regularised":  # a static option: refused, not ignored
+        raise ParameterError(
+            f"PitchPlaneParams: tire low_speed = {tp.low_speed!r}: the pitch model's tire takes "
+            "'regularised' (the Coulomb blend is an option of vehdyn.tire.wheel_forces)"
+        )
     c = tire.characteristics_at(F_z, tp, mu)
-    return tire.characteristic(s_x, c.dF0x, c.sMx, c.FMx, c.sSx, c.FSx)
+    return tire.characteristic(s_x, c.dF0x, c.sMx, c.FMx, c.sSx, c.FSx, transition=tp.transition)
 
 
 # --------------------------------------------------------------------------- parameters

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from typing import Any, NamedTuple
 
+from vehdyn.core.errors import ParameterError
 from vehdyn.tire.forces import CombinedForces, combined_forces, transport_velocity
 from vehdyn.tire.params import TMeasyParams
 
@@ -76,6 +77,11 @@ def dynamic_forces(
     F_z, p, mu, s_y_gamma
         As for :func:`vehdyn.tire.combined_forces`.
     """
+    if p.low_speed != "regularised":  # a static option: refused here, not ignored
+        raise ParameterError(
+            f"TMeasyParams.low_speed = {p.low_speed!r}: an option of the steady-state tire "
+            "(LFDM's tire without tread dynamics); the dynamic tire takes 'regularised'"
+        )
     f = combined_forces(s_x, s_y, F_z, p, mu, s_y_gamma)
     v_t = transport_velocity(omega, r_D, p)
     dx_e = (f.F_x - p.c_x * x_e) / (p.d_x + f.G_x / v_t)

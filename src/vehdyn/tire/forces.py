@@ -52,6 +52,7 @@ from typing import Any, NamedTuple
 
 import jax.numpy as jnp
 
+from vehdyn.core.errors import ParameterError
 from vehdyn.tire.characteristic import global_slope
 from vehdyn.tire.params import (
     Characteristics,
@@ -67,11 +68,13 @@ __all__ = [
     "combined_forces",
     "combined_from_characteristics",
     "contact_length",
+    "low_speed_blend",
     "normalised_trail",
     "rolling_radius",
     "rolling_radius_exact",
     "rolling_resistance_torque",
     "self_aligning_torque",
+    "sine_step",
     "slips",
     "static_deflection",
     "tilting_torque",
@@ -220,13 +223,31 @@ class CombinedForces(NamedTuple):
 
 
 def combined_from_characteristics(
-    s_x: Any, s_y: Any, c: Characteristics, s_y_gamma: Any = 0.0
+    s_x: Any,
+    s_y: Any,
+    c: Characteristics,
+    s_y_gamma: Any = 0.0,
+    *,
+    combined_slip: str = "normalised",
+    transition: str = "cubic",
 ) -> CombinedForces:
-    """Combined-slip forces for given curve parameters ``c`` (see :func:`combined_forces`)."""
-    rx = c.FMx_t / c.dF0x_t
-    ry = c.FMy_t / c.dF0y_t
-    sxn = c.sMx / (c.sMx + c.sMy) + rx / (rx + ry)
-    syn = 2.0 - sxn  # = sMy/(sMx + sMy) + ry/(rx + ry)
+    """Combined-slip forces for given curve parameters ``c`` (see :func:`combined_forces`).
+
+    ``combined_slip="normalised"`` is Rill's normalisation of section 2.8 (vehdyn's default);
+    ``"plain"`` combines the slips without it (``ŝ_x = ŝ_y = 1``: ``s = |(s_x, s_y)|``, the curve
+    parameters mixed over the direction of the slip itself), as LFDM does.  ``transition`` is
+    the curve between ``sM`` and ``sS`` (:func:`~vehdyn.tire.characteristic`).
+    """
+    if combined_slip not in ("normalised", "plain"):
+        raise ParameterError(f"combined_slip = {combined_slip!r}: expected 'normalised' or 'plain'")
+    if combined_slip == "normalised":
+        rx = c.FMx_t / c.dF0x_t
+        ry = c.FMy_t / c.dF0y_t
+        sxn = c.sMx / (c.sMx + c.sMy) + rx / (rx + ry)
+        syn = 2.0 - sxn  # = sMy/(sMx + sMy) + ry/(rx + ry)
+    else:
+        sxn = jnp.ones_like(c.sMx)
+        syn = jnp.ones_like(c.sMy)
     ixn = 1.0 / sxn
     iyn = 1.0 / syn
     hx = s_x * ixn
@@ -247,7 +268,7 @@ def combined_from_characteristics(
     FM = mix(c.FMx_t, c.FMy_t, c2)
     sS = mix(c.sSx * ixn, c.sSy * iyn, c2)
     FS = mix(c.FSx_t, c.FSy_t, c2)
-    g = global_slope(s, dF0, sM, FM, sS, FS)  # per unit load ratio q
+    g = global_slope(s, dF0, sM, FM, sS, FS, transition=transition)  # per unit load ratio q
     gx = jnp.where(pos, g, c.dF0x_t * sxn)
     gy = jnp.where(pos, g, c.dF0y_t * syn)
     q = c.q
@@ -311,7 +332,48 @@ def combined_forces(
     -------
     :class:`CombinedForces` (``.F_x``, ``.F_y`` [N], global slopes, generalised slip, curves).
     """
-    return combined_from_characteristics(s_x, s_y, characteristics_at(F_z, p, mu), s_y_gamma)
+    return combined_from_characteristics(
+        s_x,
+        s_y,
+        characteristics_at(F_z, p, mu),
+        s_y_gamma,
+        combined_slip=p.combined_slip,
+        transition=p.transition,
+    )
+
+
+def sine_step(x: Any, x0: Any, x1: Any) -> Any:
+    """Smooth step from 0 at ``x <= x0`` to 1 at ``x >= x1`` (C¹; Chrono's ``ChSineStep``):
+    ``xi - sin(2 pi xi) / (2 pi)`` with ``xi = (x - x0) / (x1 - x0)`` clipped to [0, 1]."""
+    xi = jnp.clip((x - x0) / (x1 - x0), 0.0, 1.0)
+    return xi - jnp.sin(2.0 * jnp.pi * xi) / (2.0 * jnp.pi)
+
+
+def low_speed_blend(
+    F_x: Any, F_y: Any, v_x: Any, v_sx: Any, v_sy: Any, F_z: Any, p: TMeasyParams, mu: Any = 1.0
+) -> tuple[Any, Any]:
+    """Forces ``(F_x, F_y)`` [N] of the steady-state tire after the low-speed option.
+
+    ``p.low_speed == "regularised"``: unchanged (the slips' ``v_N`` alone regularises).
+    ``"coulomb_blend"`` (LFDM's tire without tread dynamics): the Coulomb force
+    ``F_C = mu F_z tanh(-2 v_s / v_coulomb)`` per direction (``v_sx = v_x - r_D Omega``,
+    ``v_sy``: the slip velocities [m/s]; the vector limited to the circle ``mu F_z``) is blended
+    with the TMeasy force, ``F = (1 - w) F_C + w F``, ``w = sine_step(|v_x|, v_blend_begin,
+    v_blend_end)`` over the contact's longitudinal speed ``v_x`` [m/s].  ``mu`` is the road's
+    relative friction (docs/conventions.md; on the reference road the Coulomb coefficient is 1,
+    as in LFDM).
+    """
+    if p.low_speed == "regularised":
+        return F_x, F_y
+    Fz = jnp.maximum(F_z, 0.0)
+    lim = mu * Fz
+    fx0 = lim * jnp.tanh(-2.0 * v_sx / p.v_coulomb)
+    fy0 = lim * jnp.tanh(-2.0 * v_sy / p.v_coulomb)
+    n2 = fx0 * fx0 + fy0 * fy0
+    big = n2 > lim * lim
+    scale = jnp.where(big, lim / jnp.sqrt(jnp.where(big, n2, 1.0)), 1.0)
+    w = sine_step(jnp.abs(v_x), p.v_blend_begin, p.v_blend_end)
+    return (1.0 - w) * scale * fx0 + w * F_x, (1.0 - w) * scale * fy0 + w * F_y
 
 
 # --------------------------------------------------------------------------------------------

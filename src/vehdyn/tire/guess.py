@@ -141,4 +141,12 @@ def engineer_guess(
         else:
             values[f"{key}_N"] = v1
             values[f"{key}_2N"] = v2
-    return TMeasyParams(**{k: round(v, 6) for k, v in values.items()})
+    options = {  # vehdyn's TMeasy options (docs/tire.md); the speeds: LFDM's, unused here
+        "transition": "cubic",
+        "combined_slip": "normalised",
+        "low_speed": "regularised",
+        "v_coulomb": 1.0,
+        "v_blend_begin": 1.0,
+        "v_blend_end": 3.0,
+    }
+    return TMeasyParams(**{k: round(v, 6) for k, v in values.items()}, **options)

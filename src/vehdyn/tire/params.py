@@ -55,6 +55,12 @@ __all__ = [
 SHAPE_LIMIT = 3.9
 
 _DIRS = ("x", "y")
+#: The static options of :class:`TMeasyParams` and their values (first: vehdyn's default).
+_OPTIONS = {
+    "transition": ("cubic", "two_parabolas"),
+    "combined_slip": ("normalised", "plain"),
+    "low_speed": ("regularised", "coulomb_blend"),
+}
 _CURVE = ("dF0", "sM", "FM", "sS", "FS")
 _FORCE_LIKE = ("dF0", "FM", "FS")
 
@@ -113,11 +119,54 @@ class TMeasyParams(ParamsBase):
     # rolling resistance and low-speed regularisation
     f_r: float = param("-", "rolling resistance coefficient f_r (M_y = -f_r r_S F_z)", ge=0, lt=1)
     v_N: float = param("m/s", "regularising speed v_N of the slips, Eqs. (2.51), (2.53)", gt=0)
+    # options where TMeasy implementations differ (docs/tire.md, "Options"); vehdyn's own
+    # choices: transition 'cubic', combined_slip 'normalised', low_speed 'regularised'
+    transition: str = param(
+        "",
+        "curve between s^M and s^S: 'cubic' (vehdyn) or 'two_parabolas' (Chrono, LFDM)",
+        static=True,
+    )
+    combined_slip: str = param(
+        "",
+        "combined slip: 'normalised' (Rill, section 2.8) or 'plain' (no normalisation: LFDM)",
+        static=True,
+    )
+    low_speed: str = param(
+        "",
+        "low-speed forces of the steady-state tire: 'regularised' (the slips' v_N only) or "
+        "'coulomb_blend' (LFDM: a Coulomb force blended in below v_blend_end)",
+        static=True,
+    )
+    v_coulomb: float = param(
+        "m/s",
+        "slip speed of the Coulomb force mu F_z tanh(-2 v_s / v_coulomb) (coulomb_blend)",
+        gt=0,
+    )
+    v_blend_begin: float = param(
+        "m/s", "contact speed |v_x| below which the Coulomb force alone acts (coulomb_blend)", ge=0
+    )
+    v_blend_end: float = param(
+        "m/s", "contact speed |v_x| above which TMeasy alone acts (coulomb_blend)", gt=0
+    )
 
     def _validate(self) -> None:
+        for name, allowed in _OPTIONS.items():
+            value = getattr(self, name)
+            if not isinstance(value, str) or value not in allowed:
+                raise ParameterError(
+                    f"TMeasyParams.{name} = {value!r}: expected one of "
+                    + ", ".join(map(repr, allowed))
+                )
+
         # element-wise (batch-safe): every check broadcasts over batched fields
         def a(name: str) -> np.ndarray:
             return np.asarray(getattr(self, name), dtype=np.float64)
+
+        self._require(
+            "v_blend_end",
+            a("v_blend_end") > a("v_blend_begin"),
+            lambda i: f"> v_blend_begin = {at(a('v_blend_begin'), i):.6g}",
+        )
 
         c1, c2 = a("cz_N"), a("cz_2N")
         self._require(

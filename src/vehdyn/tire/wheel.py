@@ -20,6 +20,7 @@ from vehdyn.tire.forces import (
     camber_slip,
     combined_forces,
     contact_length,
+    low_speed_blend,
     rolling_radius,
     rolling_resistance_torque,
     self_aligning_torque,
@@ -119,7 +120,10 @@ def wheel_forces(
     s_g = camber_slip(omega, c.gamma, r_D, L, p)
     if deflection is None:
         steady = combined_forces(s_x, s_y, F_z, p, c.mu, s_g)
-        F_x, F_y = steady.F_x, steady.F_y
+        # the low-speed option of the steady-state tire (p.low_speed; unchanged by default)
+        F_x, F_y = low_speed_blend(
+            steady.F_x, steady.F_y, vel.v_x, vel.v_x - r_D * omega, vel.v_y, F_z, p, c.mu
+        )
         d_def = jnp.stack([jnp.zeros_like(F_x), jnp.zeros_like(F_y)], axis=-1)
     else:
         x_e, y_e = deflection

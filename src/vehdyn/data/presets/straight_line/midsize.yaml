@@ -55,6 +55,14 @@ params:
     d_y: 1277.455628
     f_r: 0.015
     v_N: 0.01
+    # TMeasy options (docs/tire.md): vehdyn's defaults; LFDM/Chrono: two_parabolas, plain,
+    # coulomb_blend (the three speeds are LFDM's, used by coulomb_blend only)
+    transition: cubic
+    combined_slip: normalised
+    low_speed: regularised
+    v_coulomb: 1.0
+    v_blend_begin: 1.0
+    v_blend_end: 3.0
   brake:
     c: 1.0e5
     d: 450.0
