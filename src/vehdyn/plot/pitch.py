@@ -27,7 +27,7 @@ def plot_braking(
         c = f"C{k}"
         sl, t = _until_event(res)
 
-        def ch(name: str, sl: slice = sl) -> Any:
+        def ch(name: str, sl: slice = sl, res: Any = res) -> Any:
             return np.asarray(res[prefix + name])[sl]
 
         v = ch("xd_A")
