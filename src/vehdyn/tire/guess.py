@@ -23,6 +23,7 @@ The patterns of 70-series (car) and 80-series (truck) tires are used for any asp
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from vehdyn.core.errors import ParameterError
 from vehdyn.core.units import G_NOTES
@@ -141,12 +142,8 @@ def engineer_guess(
         else:
             values[f"{key}_N"] = v1
             values[f"{key}_2N"] = v2
-    options = {  # vehdyn's TMeasy options (docs/tire.md); the speeds: LFDM's, unused here
-        "transition": "cubic",
-        "combined_slip": "normalised",
-        "low_speed": "regularised",
-        "v_coulomb": 1.0,
-        "v_blend_begin": 1.0,
-        "v_blend_end": 3.0,
-    }
-    return TMeasyParams(**{k: round(v, 6) for k, v in values.items()}, **options)
+    data: dict[str, Any] = {k: round(v, 6) for k, v in values.items()}
+    # vehdyn's TMeasy options (docs/tire.md); the three speeds are LFDM's, unused here
+    data.update(transition="cubic", combined_slip="normalised", low_speed="regularised")
+    data.update(v_coulomb=1.0, v_blend_begin=1.0, v_blend_end=3.0)
+    return TMeasyParams(**data)
