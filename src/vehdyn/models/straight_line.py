@@ -45,7 +45,7 @@ class StraightLineParams(ParamsBase):
     cwA: float = param("m^2", "drag area c_w A", ge=0)
     rho: float = param("kg/m^3", "air density", gt=0)
     g: float = param("m/s^2", "gravitational acceleration", gt=0)
-    mu: Any = param("-", "road friction at each wheel (4,)", gt=0)
+    mu: Any = param("-", "road friction at each wheel (4,), relative to the tire's reference", gt=0)
     tire: TMeasyParams = param("", "tire (all four)")
     brake: FrictionContact = param("", "stick-slip law of the brake contact")
 

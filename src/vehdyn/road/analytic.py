@@ -291,8 +291,12 @@ class MuSplit(_FrictionPatch):
 
     base: Any = param("", "road providing the height (a RoadSurface)")
     y_split: float = param("m", "lateral position of the split line")
-    mu_left: float = param("-", "friction on the left (y > y_split)", gt=0)
-    mu_right: float = param("-", "friction on the right (y < y_split)", gt=0)
+    mu_left: float = param(
+        "-", "friction on the left (y > y_split), relative to the tire's reference", gt=0
+    )
+    mu_right: float = param(
+        "-", "friction on the right (y < y_split), relative to the tire's reference", gt=0
+    )
     edge: float = param("m", "width of the transition (0: sharp)", ge=0)
 
     def friction(self, x: Any, y: Any) -> Any:
@@ -314,7 +318,7 @@ class MuZone(_FrictionPatch):
     x_max: float = param("m", "zone end along x")
     y_min: float = param("m", "zone right border")
     y_max: float = param("m", "zone left border")
-    mu_zone: float = param("-", "friction inside the zone", gt=0)
+    mu_zone: float = param("-", "friction inside the zone, relative to the tire's reference", gt=0)
     edge: float = param("m", "width of the transition (0: sharp)", ge=0)
 
     def _validate(self) -> None:

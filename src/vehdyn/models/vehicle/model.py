@@ -99,7 +99,7 @@ def output_layout(attach: tuple[str, ...]) -> SignalLayout:
         _c4("steer", "rad", "road-wheel steer angle (design toe removed)"),
         _c4("camber", "rad", "camber against the road (+ = top outward)"),
         _c4("v_wheel", "m/s", "wheel-centre longitudinal speed"),
-        _c4("mu", "-", "road friction at the contact"),
+        _c4("mu", "-", "road friction at the contact, relative to the tire's reference"),
         _c4("F_spring", "N", "spring force (+ = compression)"),
         _c4("F_damper", "N", "damper force (+ = compression)"),
         _c4("T_brake", "N m", "brake torque acting"),
