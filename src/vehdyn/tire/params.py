@@ -35,6 +35,7 @@ from typing import Any, NamedTuple
 import jax.numpy as jnp
 import numpy as np
 
+from vehdyn.core.errors import ParameterError
 from vehdyn.core.params import ParamsBase, at, param, parameters
 
 __all__ = [
@@ -44,7 +45,9 @@ __all__ = [
     "characteristics_at",
     "load_interp_force",
     "load_interp_slip",
+    "peak_friction",
     "radial_coefficients",
+    "relative_friction",
 ]
 
 #: Upper limit of the shape factor ``dF0 sM / FM`` of the first branch of the 1-D characteristic;
@@ -52,6 +55,12 @@ __all__ = [
 SHAPE_LIMIT = 3.9
 
 _DIRS = ("x", "y")
+#: The static options of :class:`TMeasyParams` and their values (first: vehdyn's default).
+_OPTIONS = {
+    "transition": ("cubic", "two_parabolas"),
+    "combined_slip": ("normalised", "plain"),
+    "low_speed": ("regularised", "coulomb_blend"),
+}
 _CURVE = ("dF0", "sM", "FM", "sS", "FS")
 _FORCE_LIKE = ("dF0", "FM", "FS")
 
@@ -110,11 +119,54 @@ class TMeasyParams(ParamsBase):
     # rolling resistance and low-speed regularisation
     f_r: float = param("-", "rolling resistance coefficient f_r (M_y = -f_r r_S F_z)", ge=0, lt=1)
     v_N: float = param("m/s", "regularising speed v_N of the slips, Eqs. (2.51), (2.53)", gt=0)
+    # options where TMeasy implementations differ (docs/tire.md, "Options"); vehdyn's own
+    # choices: transition 'cubic', combined_slip 'normalised', low_speed 'regularised'
+    transition: str = param(
+        "",
+        "curve between s^M and s^S: 'cubic' (vehdyn) or 'two_parabolas' (Chrono, LFDM)",
+        static=True,
+    )
+    combined_slip: str = param(
+        "",
+        "combined slip: 'normalised' (Rill, section 2.8) or 'plain' (no normalisation: LFDM)",
+        static=True,
+    )
+    low_speed: str = param(
+        "",
+        "low-speed forces of the steady-state tire: 'regularised' (the slips' v_N only) or "
+        "'coulomb_blend' (LFDM: a Coulomb force blended in below v_blend_end)",
+        static=True,
+    )
+    v_coulomb: float = param(
+        "m/s",
+        "slip speed of the Coulomb force mu F_z tanh(-2 v_s / v_coulomb) (coulomb_blend)",
+        gt=0,
+    )
+    v_blend_begin: float = param(
+        "m/s", "contact speed |v_x| below which the Coulomb force alone acts (coulomb_blend)", ge=0
+    )
+    v_blend_end: float = param(
+        "m/s", "contact speed |v_x| above which TMeasy alone acts (coulomb_blend)", gt=0
+    )
 
     def _validate(self) -> None:
+        for name, allowed in _OPTIONS.items():
+            value = getattr(self, name)
+            if not isinstance(value, str) or value not in allowed:
+                raise ParameterError(
+                    f"TMeasyParams.{name} = {value!r}: expected one of "
+                    + ", ".join(map(repr, allowed))
+                )
+
         # element-wise (batch-safe): every check broadcasts over batched fields
         def a(name: str) -> np.ndarray:
             return np.asarray(getattr(self, name), dtype=np.float64)
+
+        self._require(
+            "v_blend_end",
+            a("v_blend_end") > a("v_blend_begin"),
+            lambda i: f"> v_blend_begin = {at(a('v_blend_begin'), i):.6g}",
+        )
 
         c1, c2 = a("cz_N"), a("cz_2N")
         self._require(
@@ -315,6 +367,27 @@ def characteristics_at(F_z: Any, p: TMeasyParams, mu: Any = 1.0) -> Characterist
     for name in ("nL0", "sy0", "syE"):
         out[name] = load_interp_slip(q, getattr(p, f"{name}_N"), getattr(p, f"{name}_2N"))
     return Characteristics(**out)
+
+
+def peak_friction(p: TMeasyParams, mu: Any = 1.0, *, direction: str = "x") -> Any:
+    """Peak friction coefficient ``F^M / F_z`` [-] at the nominal load on a road of relative
+    friction ``mu``: ``mu FMx_N / Fz_N`` (``direction="x"``) or ``mu FMy_N / Fz_N`` (``"y"``).
+
+    vehdyn's one friction convention (docs/conventions.md): every road and model friction ``mu``
+    is relative to the tire's reference friction (``mu = 1`` reproduces the tire's data); this is
+    the physical coefficient (force over load) such a ``mu`` gives, the notes' ``mu`` of
+    ``|xdd| <= mu g`` (Eq. (3.17)) and of the stopping distance ``v^2 / (2 mu g)``.
+    """
+    if direction not in _DIRS:
+        raise ParameterError(f"peak_friction: direction = {direction!r}: expected 'x' or 'y'")
+    FM = p.FMx_N if direction == "x" else p.FMy_N
+    return mu * FM / p.Fz_N
+
+
+def relative_friction(mu_peak: Any, p: TMeasyParams, *, direction: str = "x") -> Any:
+    """Relative road friction ``mu`` [-] that gives the peak coefficient ``mu_peak`` [-] at the
+    nominal load (the inverse of :func:`peak_friction`): ``mu_peak Fz_N / FMx_N``."""
+    return mu_peak / peak_friction(p, 1.0, direction=direction)
 
 
 def radial_coefficients(p: TMeasyParams) -> tuple[Any, Any]:
