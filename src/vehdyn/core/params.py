@@ -41,7 +41,6 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import dataclasses
-import functools
 import typing
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any, TypeVar, dataclass_transform
@@ -483,13 +482,17 @@ def registered_parameter_classes() -> list[type]:
     return list(_REGISTERED)
 
 
-@functools.cache
+_HINTS: dict[type, dict[str, Any]] = {}
+
+
 def _field_hints(cls: type) -> dict[str, Any]:
     """Resolved field annotations of a parameter class (empty where they do not resolve)."""
-    try:
-        return typing.get_type_hints(cls)
-    except Exception:  # pragma: no cover - an annotation that names an unimportable type
-        return {}
+    if cls not in _HINTS:
+        try:
+            _HINTS[cls] = typing.get_type_hints(cls)
+        except Exception:  # pragma: no cover - an annotation that names an unimportable type
+            _HINTS[cls] = {}
+    return _HINTS[cls]
 
 
 def is_parameters(obj: Any) -> bool:

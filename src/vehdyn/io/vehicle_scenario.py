@@ -278,7 +278,7 @@ def load_vehicle_scenario(
         """The static equilibrium of ``params`` at the scenario's initial speed and pose."""
         e = veh.static_equilibrium(
             model, params, v=doc.initial.v, x=doc.initial.x, y=doc.initial.y,
-            psi=doc.initial.psi, inputs=dict(doc.hold),
+            psi=doc.initial.psi, inputs=hold,
         )  # fmt: skip
         return {k: getattr(e["state"], k) for k in model.states.names}
 
