@@ -200,3 +200,20 @@ def test_element_form_and_bad_input():
         FrictionContact(c=1e5, d=450.0, w=0.05, tau=-1.0)
     with pytest.raises(ParameterError, match=r"StickSlipFriction.w = 1"):
         StickSlipFriction(F_c=150.0, c=1e6, d=2e3, w=1.0, tau=2e-3)
+
+
+def test_derivatives_finite_with_an_unloaded_released_contact():
+    """``F_max = 0``, ``z = 0``, ``v = 0`` (a released, unloaded brake -- every car at rest
+    without brake demand): forward and reverse derivatives are finite (were NaN: sqrt at 0)."""
+    import jax
+    import jax.numpy as jnp
+
+    from vehdyn.elements.friction import friction_force
+
+    def f(x):
+        return friction_force(x[0], x[1], x[2], 1e5, 450.0, 0.05)
+
+    x0 = jnp.zeros(3)
+    assert np.all(np.isfinite(np.asarray(jax.jacfwd(f)(x0))))
+    assert np.all(np.isfinite(np.asarray(jax.grad(f)(x0))))
+    assert float(f(x0)) == 0.0

@@ -220,12 +220,28 @@ def test_composition_reproduces_the_hand_written_loop(runs):
 def test_relative_friction_convention_keeps_the_physics(runs):
     """The pitch model's ``mu`` became relative to the tire's reference (docs/conventions.md);
     the peak coefficients MUS converted by ``tire.relative_friction`` give the stopping distances
-    of the former absolute convention (same values as above, measured before the change, at the
-    first saved sample below v_stop).  The stop is now the located event: it comes before that
-    sample by less than one save interval, 25 dt = 5 ms at < v_stop = 0.05 m/s, i.e. < 0.25 mm
-    (6e-6 of the dry 43.9 m); 1e-5 allows that and nothing else (the conversion itself only
-    moves the rounding of ``mu Fz_N / FMx_N``)."""
+    of the former absolute convention (the values above, measured before both changes, at the
+    first saved sample below v_stop).  Measured: the conversion alone moved them by < 1e-13 and
+    the located stop by < 6e-6 (before the brake change); the stick-slip brake (same friction
+    limit, 1 ms relaxation; a locked wheel stands instead of creeping at 0.77 km/h) moves them
+    by +5.9e-5 (dry, ABS), +1.2e-6 (wet), -4e-8 (ice), +1.6e-5 (dry, no ABS).  1e-4 allows
+    exactly that."""
     for key, x_stop in HAND_WRITTEN_X_STOP.items():
-        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-5), key
-        assert runs[key][1]["x_stop"] <= x_stop + 1e-9, key  # the event is not later
+        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-4), key
         assert runs[key][1]["x_bound"] == pytest.approx(V0**2 / (2 * key[0] * 9.81), rel=1e-12)
+
+
+def test_locked_wheels_stand_while_sliding(runs, car):
+    """Issue 17: without ABS the over-braked wheels lock; with the stick-slip brake they stand
+    (|R phid| below 0.01 km/h while the car slides faster than 2 m/s after 1 s; measured 0.0024
+    km/h, the stick oscillation), where the regularised brake let them creep at 0.77 (front) and
+    0.86 km/h (rear)."""
+    res, _ = runs[1.0, False]
+    n = int(res.n_valid)
+    t = np.asarray(res.t)[:n]
+    v = np.asarray(res["vehicle.xd_A"])[:n]
+    sel = (t > 1.0) & (v > 2.0)
+    assert sel.sum() > 10
+    for name in ("phid_R1", "phid_R2"):
+        w = float(car.R) * np.asarray(res[f"vehicle.{name}"])[:n]
+        assert np.max(np.abs(w[sel])) * 3.6 < 0.01, (name, np.max(np.abs(w[sel])) * 3.6)

@@ -87,7 +87,9 @@ def friction_force(z: Any, v: Any, F_max: Any, c: Any, d: Any, w: Any) -> Any:
     Fs = saturated_spring_force(c * jnp.asarray(z), F, w)
     Fsafe = jnp.maximum(F, _TINY)
     # room left to the limit, F - |F_s| with a smooth |.| (width w F); still <= F - |F_s|
-    room = F * jnp.sqrt(1.0 + w**2) - jnp.sqrt(Fs**2 + (w * F) ** 2)
+    q = Fs**2 + (w * F) ** 2
+    pos = q > 0.0  # q = 0 only at F = 0 with an unloaded contact: keep the derivatives finite
+    room = F * jnp.sqrt(1.0 + w**2) - jnp.where(pos, jnp.sqrt(jnp.where(pos, q, 1.0)), 0.0)
     Fd = room * jnp.tanh(d * jnp.asarray(v) / Fsafe)
     return Fs + Fd
 

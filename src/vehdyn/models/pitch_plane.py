@@ -29,9 +29,12 @@ Forces (last columns of tables 3.1, 3.2):
   value of Eq. (3.54) makes ``z_i = 0`` the equilibrium, see :func:`static_preloads`);
 * drive torques ``M_Ai`` act on the wheels and react on the chassis (drive shafts);
 * brake torques are supported by the wheel bodies: the wheel gets ``-T_Bi``, its wheel body
-  ``+T_Bi``, where ``T_Bi = M_Bi tanh(phid_Ri / omega_B)`` is the dry-friction torque of the
-  brake, ``M_Bi >= 0`` its commanded magnitude (the regularisation speed ``omega_B`` replaces
-  stick-slip; a locked wheel creeps at about ``omega_B``);
+  ``+T_Bi``, where ``T_Bi`` is the stick-slip friction torque of the brake
+  (:class:`vehdyn.elements.FrictionContact`, parameter ``brake``: a stiff torsional contact with
+  the friction limit ``M_Bi >= 0``, the commanded magnitude, and the deflection states
+  ``z_B1``, ``z_B2``), so that a held brake holds: a locked wheel does not creep and a parked
+  car does not roll (the former law ``M_Bi tanh(phid_Ri / omega_B)`` crept at about
+  ``omega_B``: ~1 km/h at 1 rad/s);
 * tire forces at the contact point, a distance ``R`` below the wheel centre, from the TMeasy
   tire of :mod:`vehdyn.tire`: ``F_xi`` from the longitudinal characteristic (Fig. 2.7, see
   :func:`longitudinal_force`), ``F_zi`` from the tire deflection (Eqs. (2.34)-(2.39)); each axle
@@ -66,6 +69,7 @@ from vehdyn.core.model import Model
 from vehdyn.core.multibody import RigidBody, body, generalized_accelerations, solve_small
 from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.core.signals import SignalLayout
+from vehdyn.elements.friction import FrictionContact
 
 __all__ = [
     "INPUTS",
@@ -239,7 +243,9 @@ class PitchPlaneParams(ParamsBase):
         "coefficient: vehdyn.tire.peak_friction)",
         gt=0,
     )
-    omega_B: float = param("rad/s", "regularisation speed of the brake friction torque", gt=0)
+    brake: FrictionContact = param(
+        "", "stick-slip law of the brake contacts (per axle: both wheels' brakes together)"
+    )
     g: float = param("m/s^2", "gravity (the notes use 9.81)", gt=0)
 
 
@@ -286,6 +292,8 @@ STATES = SignalLayout.of(
     ("phid_R1", "rad/s", "front wheel speed relative to its wheel body"),
     ("zd_2", "m/s", "rear wheel travel rate"),
     ("phid_R2", "rad/s", "rear wheel speed relative to its wheel body"),
+    ("z_B1", "rad", "front brake contact deflection (stick-slip, vehdyn.elements.friction)"),
+    ("z_B2", "rad", "rear brake contact deflection"),
 )
 INPUTS = SignalLayout.of(
     "PitchPlaneInput",
@@ -318,7 +326,12 @@ OUTPUTS = SignalLayout.of(
 
 # --------------------------------------------------------------------------- equations
 def _split(x: Any) -> tuple[Any, Any]:
-    return x[:7], x[7:]
+    """Generalised coordinates ``q`` and speeds ``z`` (the brake deflections follow them)."""
+    return x[:7], x[7:14]
+
+
+def _brake_deflections(x: Any) -> Any:
+    return x[14:16]
 
 
 def wheel_kinematics(q: Any, zs: Any, p: PitchPlaneParams) -> dict[str, Any]:
@@ -343,8 +356,9 @@ def wheel_kinematics(q: Any, zs: Any, p: PitchPlaneParams) -> dict[str, Any]:
     }  # fmt: skip
 
 
-def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams) -> dict[str, Any]:
-    """Applied forces of tables 3.1, 3.2 at state ``(q, z)`` and input ``u``."""
+def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams, z_B: Any = None) -> dict[str, Any]:
+    """Applied forces of tables 3.1, 3.2 at state ``(q, z)``, brake deflections ``z_B`` (2,)
+    [rad] (None: unloaded brakes) and input ``u``; ``dz_B`` is the deflections' rate."""
     k = wheel_kinematics(q, zs, p)
     s = dict(zip(POSITIONS, q, strict=True))
     v = dict(zip(SPEEDS, zs, strict=True))
@@ -363,14 +377,17 @@ def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams) -> dict[str, Any]:
         + jnp.stack([p.c_A1, p.c_A2]) * jnp.stack([s["z_1"], s["z_2"]])
         + jnp.stack([p.d_A1, p.d_A2]) * jnp.stack([v["zd_1"], v["zd_2"]])
     )
-    T_B = jnp.stack([inp.M_B1, inp.M_B2]) * jnp.tanh(
-        jnp.stack([v["phid_R1"], v["phid_R2"]]) / p.omega_B
-    )
+    # stick-slip brakes: the wheel slides on its wheel body at phid_Ri (the body gets +T_B)
+    zb = jnp.zeros(2) if z_B is None else z_B
+    M_B = jnp.maximum(jnp.stack([inp.M_B1, inp.M_B2]), 0.0)
+    phid = jnp.stack([v["phid_R1"], v["phid_R2"]])
+    T_B = p.brake.force(zb, phid, M_B)
+    dz_B = p.brake.rate(zb, phid, M_B)
     F_F1, F_F2, T_B1, T_B2 = F_F[0], F_F[1], T_B[0], T_B[1]
     return {
         "F_x1": F_x1, "F_x2": F_x2, "F_z1": F_z1, "F_z2": F_z2, "F_F1": F_F1, "F_F2": F_F2,
         "T_B1": T_B1, "T_B2": T_B2, "M_A1": inp.M_A1, "M_A2": inp.M_A2, "s_1": s1, "s_2": s2,
-        "Omega_1": k["Om1"], "Omega_2": k["Om2"], "kin": k,
+        "Omega_1": k["Om1"], "Omega_2": k["Om2"], "kin": k, "dz_B": dz_B,
     }  # fmt: skip
 
 
@@ -515,7 +532,7 @@ def dynamics_closed_form(x: Any, u: Any, p: PitchPlaneParams) -> tuple[Any, dict
     general assembler).
     """
     q, zs = _split(x)
-    f = forces(q, zs, u, p)
+    f = forces(q, zs, u, p, _brake_deflections(x))
     k = f["kin"]
     g = p.g
     m1, m2 = p.m_RK1 + p.m_R1, p.m_RK2 + p.m_R2
@@ -574,7 +591,7 @@ def dynamics(x: Any, u: Any, p: PitchPlaneParams) -> tuple[Any, dict[str, Any]]:
     to 1e-10 in the tests).
     """
     q, zs = _split(x)
-    f = forces(q, zs, u, p)
+    f = forces(q, zs, u, p, _brake_deflections(x))
     return generalized_accelerations(bodies(p, f["kin"], f, zs)), f
 
 
@@ -583,13 +600,13 @@ dynamics_assembled = dynamics  # the name of the assembled path before it became
 
 def kinematic_rates(x: Any) -> Any:
     """``dq/dt = z``: the generalised speeds are the time derivatives of the coordinates."""
-    return x[7:]
+    return x[7:14]
 
 
 def rhs(t: Any, x: Any, u: Any, p: PitchPlaneParams) -> Any:
-    """State derivative ``[dq/dt, dz/dt] = [z, M^-1 Q]``."""
-    zdot, _ = dynamics(x, u, p)
-    return jnp.concatenate([kinematic_rates(x), zdot])
+    """State derivative ``[dq/dt, dz/dt, dz_B/dt] = [z, M^-1 Q, brake rates]``."""
+    zdot, f = dynamics(x, u, p)
+    return jnp.concatenate([kinematic_rates(x), zdot, f["dz_B"]])
 
 
 def outputs(t: Any, x: Any, u: Any, p: PitchPlaneParams) -> dict[str, Any]:

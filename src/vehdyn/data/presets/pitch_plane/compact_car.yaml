@@ -12,7 +12,10 @@ provenance: >
   the static values of Eq. (3.54), so z_1 = z_2 = 0 is the static position.  Road friction mu
   relative to the tire's reference (docs/conventions.md): 3800 / 4257.9 = Fz_N / FMx_N of the
   tire, i.e. the dry road of peak coefficient 1.0 (the value this preset held when the pitch model
-  read mu as absolute; same physics).  Not a measured car.
+  read mu as absolute; same physics).  Brakes: the stick-slip contact of vehdyn.elements.friction
+  per axle, 2 x 1e5 N m/rad, damping 970 N m s/rad (0.7 of critical on the axle's wheels,
+  2 x 1.2 kg m^2), 5 % blend, 1 ms relaxation (RK4 stable at dt <= 1 ms); the wheels' engineer's
+  values of the straight-line preset, doubled for the axle.  Not a measured car.
 params:
   m_A: 1200.0
   Theta_A: 1800.0
@@ -40,5 +43,5 @@ params:
   tire2: *tire
   n_tires: 2.0
   mu: 0.892458723784025  # relative; peak coefficient mu FMx_N / Fz_N = 1.0
-  omega_B: 1.0
+  brake: {c: 200000.0, d: 970.0, w: 0.05, tau: 0.001}  # per axle (two brakes)
   g: 9.81
