@@ -1,8 +1,8 @@
-"""Planar pitch model (7 DOF, 14 states, two TMeasy axles): 10 s at 1 ms with RK4.
+"""Planar pitch model (7 DOF, 16 states with the brake contacts, two TMeasy axles): 10 s at 1 ms with RK4.
 
 Scenario: braking with constant torques (1400 / 600 N m) from 30 m/s, so that the car stays
 above 10 m/s for the whole 10 s (no standstill stiffness).  Also the closed loop with the ABS
-(21 states), and a batch over the road friction.
+(23 states), and a batch over the road friction.
 """
 
 from __future__ import annotations
