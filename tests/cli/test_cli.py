@@ -68,13 +68,38 @@ def test_console_script_entry_point() -> None:
     assert "figures" in proc.stdout
 
 
-def test_ctrl_c_during_a_long_run_exits_130_and_leaves_nothing(tmp_path: Path) -> None:
-    """SIGINT while ``vehdyn run`` computes (a compiled call that would take minutes): one clear
-    line, exit code 130 at once, no output folder and no temporary folder left behind."""
+def _interrupt(tmp_path: Path, argv: list[str], wait_s: float) -> tuple[int, str, float]:
+    """Start ``vehdyn ARGV`` (the console entry point), wait until its temporary output folder
+    exists and ``wait_s`` more, send SIGINT; (exit code, stderr, seconds to exit)."""
     import os
     import signal
     import time
 
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2] / "src")}
+    cmd = [sys.executable, "-c", "from vehdyn.cli import console_main; console_main()", *argv]
+    proc = subprocess.Popen(
+        cmd, cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        deadline = time.monotonic() + 120.0  # start-up and loading on a busy 2-core machine
+        while not list(tmp_path.glob(".out.*.partial")):  # the work is under way
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "the command did not start"
+            time.sleep(0.05)
+        time.sleep(wait_s)
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+        reaction = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return proc.returncode, err, reaction
+
+
+def test_ctrl_c_during_a_long_run_exits_130_and_leaves_nothing(tmp_path: Path) -> None:
+    """SIGINT while ``vehdyn run`` computes (a compiled call that would take minutes): one clear
+    line, exit code 130 at once, no output folder and no temporary folder left behind."""
     sc = tmp_path / "long.yaml"
     sc.write_text(
         "model: single_track_lag\npreset: compact_car\n"
@@ -83,40 +108,30 @@ def test_ctrl_c_during_a_long_run_exits_130_and_leaves_nothing(tmp_path: Path) -
         # 1e9 steps: minutes of computing on any machine; the result stays small
         "simulation: {t_end: 1000000.0, dt: 0.001, method: rk4, save_every: 1000000}\n"
     )
-    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2] / "src")}
-    cmd = [sys.executable, "-c", "from vehdyn.cli import console_main; console_main()"]
-    cmd += [
-        "--no-cache",
-        "run",
-        str(sc),
-        "--out",
-        str(tmp_path / "out"),
-        "--max-steps",
-        "2000000000",
-    ]
-    proc = subprocess.Popen(
-        cmd, cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    try:
-        deadline = time.monotonic() + 120.0  # start-up and loading on a busy 2-core machine
-        while not list(tmp_path.glob(".out.*.partial")):  # the run is under way
-            assert proc.poll() is None, proc.communicate()
-            assert time.monotonic() < deadline, "the run did not start"
-            time.sleep(0.05)
-        time.sleep(4.0)  # past the compilation (~2 s), inside the compiled loop
-        t0 = time.monotonic()
-        proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=30)
-        reaction = time.monotonic() - t0
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 130, (out, err)
+    argv = ["--no-cache", "run", str(sc), "--out", str(tmp_path / "out")]
+    # past the compilation (~2 s): inside the compiled loop, where Ctrl-C used to wait
+    rc, err, reaction = _interrupt(tmp_path, [*argv, "--max-steps", "2000000000"], 4.0)
+    assert rc == 130, err
     lines = [ln for ln in err.splitlines() if ln.strip()]
     assert lines == ["vehdyn run: interrupted (Ctrl-C); no output was written or moved into place"]
     assert reaction < 10.0  # at once, not after the run (minutes)
     assert not (tmp_path / "out").exists()
     assert not list(tmp_path.glob(".out.*"))  # the temporary folder is removed too
+
+
+def test_ctrl_c_during_figures_leaves_no_half_written_folder(tmp_path: Path) -> None:
+    """Any long command: ``vehdyn figures --chapter 5`` (minutes of optimisations, writing
+    figures into its temporary folder as it goes) interrupted after its first seconds."""
+    argv = ["--no-cache", "figures", "--chapter", "5", "--out", str(tmp_path / "out")]
+    rc, err, reaction = _interrupt(tmp_path, argv, 4.0)
+    assert rc == 130, err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert lines == [
+        "vehdyn figures: interrupted (Ctrl-C); no output was written or moved into place"
+    ]
+    assert reaction < 10.0
+    assert not (tmp_path / "out").exists()
+    assert not list(tmp_path.glob(".out.*"))
 
 
 def test_exists_messages_name_the_cli_option(tmp_path: Path, capsys) -> None:

@@ -11,19 +11,25 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import contextvars
 import importlib
 import logging
 import os
 import pkgutil
 import sys
-from collections.abc import Sequence
+import threading
+import typing
+from collections.abc import Callable, Sequence
 from types import ModuleType
+from typing import Any, TypeVar
 
 from vehdyn.cli.options import Parser
 from vehdyn.core.errors import VehdynError
 from vehdyn.core.textfile import printable
 
-__all__ = ["build_parser", "main"]
+__all__ = ["build_parser", "console_main", "interruptible", "main"]
+
+T = TypeVar("T")
 
 
 def _commands() -> list[ModuleType]:
@@ -96,7 +102,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     where = " ".join(["vehdyn", *_command_path(args)])
     try:
         with _out_of_range_context(bool(args.allow_out_of_range)):
-            return int(args._run(args) or 0)
+            # the command in a worker thread: Ctrl-C reaches this thread at once, also while a
+            # compiled JAX call runs (interruptible)
+            return int(interruptible(lambda: args._run(args)) or 0)
     except (VehdynError, OSError) as exc:
         if args.debug:
             raise
@@ -114,6 +122,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{where}: error: out of memory (choose a smaller problem)", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
+        from vehdyn.io.paths import remove_partial_outputs
+
+        remove_partial_outputs()  # the abandoned work's temporary outputs
         print(
             f"{where}: interrupted (Ctrl-C); no output was written or moved into place",
             file=sys.stderr,
@@ -128,6 +139,34 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 1
+
+
+def interruptible(fn: Callable[[], T]) -> T:
+    """``fn()`` in a worker thread, the calling thread waiting in short slices.
+
+    A compiled JAX call (and its compilation) does not return to the interpreter until it ends,
+    so a Ctrl-C (SIGINT) would wait for the whole run; waiting here lets ``KeyboardInterrupt``
+    reach the main thread at once (:func:`main` then removes the temporary outputs and returns
+    130; :func:`console_main` ends the process without waiting for the abandoned work).
+    Context variables (``allow_out_of_range``) are carried into the worker; its exceptions are
+    re-raised here.
+    """
+    ctx = contextvars.copy_context()
+    box: dict[str, Any] = {}
+
+    def work() -> None:
+        try:
+            box["value"] = ctx.run(fn)
+        except BaseException as exc:  # re-raised in the caller's thread
+            box["error"] = exc
+
+    worker = threading.Thread(target=work, name="vehdyn-command", daemon=True)
+    worker.start()
+    while worker.is_alive():
+        worker.join(0.1)
+    if "error" in box:
+        raise box["error"]
+    return typing.cast(T, box["value"])
 
 
 def _out_of_range_context(allow: bool) -> contextlib.AbstractContextManager[None]:
@@ -161,7 +200,7 @@ def console_main() -> None:
     """Entry point of the ``vehdyn`` script: :func:`main`, then exit with its status.
 
     After a Ctrl-C (status 130) a computation may still run in a worker thread
-    (:func:`vehdyn.cli.progress.interruptible`); the process then ends at once, without waiting
+    (:func:`interruptible`); the process then ends at once, without waiting
     for it (its temporary output is already removed).
     """
     try:

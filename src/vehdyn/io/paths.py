@@ -29,7 +29,28 @@ __all__ = [
     "prepare_output_dir",
     "printable",
     "read_text",
+    "remove_partial_outputs",
 ]
+
+#: Temporary outputs of the atomic writers still open (removed by :func:`remove_partial_outputs`
+#: when a command is interrupted while its work goes on in another thread).
+_PARTIAL: set[Path] = set()
+
+
+def remove_partial_outputs() -> list[Path]:
+    """Remove every temporary folder/file of an :func:`atomic_output_dir` or
+    :func:`atomic_output_file` block not finished yet; returns them.  For an interrupted CLI
+    command (Ctrl-C) whose work still runs in a worker thread (the block's own cleanup would
+    come only when that work ends)."""
+    removed = []
+    for tmp in sorted(_PARTIAL):
+        if tmp.is_dir():
+            shutil.rmtree(tmp, ignore_errors=True)
+        elif tmp.exists():
+            tmp.unlink(missing_ok=True)
+        removed.append(tmp)
+        _PARTIAL.discard(tmp)
+    return removed
 
 
 def _bad_ancestor(path: Path) -> Path | None:
@@ -88,6 +109,7 @@ def atomic_output_dir(path: str | Path, *, overwrite: bool = False) -> Iterator[
         )
     anchor = next(p for p in out.absolute().parents if p.is_dir())
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name or 'out'}.", suffix=".partial", dir=anchor))
+    _PARTIAL.add(tmp)
     try:
         yield tmp
         out.parent.mkdir(parents=True, exist_ok=True)
@@ -107,6 +129,7 @@ def atomic_output_dir(path: str | Path, *, overwrite: bool = False) -> Iterator[
                     os.replace(item, dest)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+        _PARTIAL.discard(tmp)
 
 
 def check_writable_file(path: Path, *, overwrite: bool, option: str = "--out") -> None:
@@ -131,6 +154,7 @@ def atomic_output_file(path: str | Path, *, overwrite: bool = False) -> Iterator
     fd, name = tempfile.mkstemp(prefix=f".{p.stem}.", suffix=f".partial{p.suffix}", dir=anchor)
     os.close(fd)
     tmp = Path(name)
+    _PARTIAL.add(tmp)
     try:
         yield tmp
         p.parent.mkdir(parents=True, exist_ok=True)
@@ -138,3 +162,4 @@ def atomic_output_file(path: str | Path, *, overwrite: bool = False) -> Iterator
     finally:
         if tmp.exists():
             tmp.unlink()
+        _PARTIAL.discard(tmp)

@@ -39,7 +39,7 @@ def configure(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from vehdyn.cli.progress import interruptible, status
+    from vehdyn.cli.progress import status
     from vehdyn.io.paths import atomic_output_dir, check_output_path
     from vehdyn.io.scenario import load_scenario
 
@@ -56,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
         status(f"vehdyn run {sc.name}") as update,
     ):
         update(f"simulating {sc.model.name}, {sc.t_end} s at dt = {sc.dt} s ({sc.method})")
-        res = interruptible(lambda: sc.simulate(strict=True))  # Ctrl-C answers at once
+        res = sc.simulate(strict=True)  # in the CLI's worker thread: Ctrl-C answers at once
         update("writing results")
         data = res.save(out / f"{sc.name}.{args.format}")
         names = [data.name] + ([data.with_suffix(".json").name] if args.format == "csv" else [])
