@@ -5,6 +5,7 @@ elements with internal dynamics); ``u > 0`` is compression, ``F > 0`` pushes the
 (``docs/elements.md``).
 """
 
+from vehdyn.elements.air_spring import AirSpring
 from vehdyn.elements.base import ForceElement
 from vehdyn.elements.dampers import (
     DigressiveDamper,
@@ -30,6 +31,7 @@ from vehdyn.elements.springs import (
 )
 
 __all__ = [
+    "AirSpring",
     "BumpStop",
     "DigressiveDamper",
     "DryFriction",

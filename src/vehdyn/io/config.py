@@ -22,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import re
+import types
 import typing
 from collections.abc import Mapping
 from pathlib import Path
@@ -330,6 +331,55 @@ def _expand_presets(
     return deep_merge(base, rest)
 
 
+#: References to built-in data sets that are not parameter presets, by key: a field value
+#: ``{axle_table: NAME, travel: [lo, hi], n_s: N, n_u: N}`` is the axle-table preset ``NAME`` of
+#: ``vehdyn/data/kinematics/axle_tables.yaml`` (built from its hardpoints, cached), accepted by a
+#: field whose annotation names :class:`~vehdyn.kinematics.axle_table.AxleTable`.
+REFERENCES: dict[str, str] = {"axle_table": "vehdyn.io.kinematics:axle_table_reference"}
+
+
+def _parameter_union(hint: Any) -> tuple[type, ...]:
+    """The parameter classes of a union annotation ``A | B`` (empty for anything else)."""
+    if typing.get_origin(hint) not in (typing.Union, types.UnionType):
+        return ()
+    args = tuple(a for a in typing.get_args(hint) if is_parameters(a))
+    return args if len(args) == len(typing.get_args(hint)) else ()
+
+
+def _resolve_member(members: tuple[type, ...], name: Any, where: str) -> type:
+    """The member of a union annotation that a ``type:`` entry names."""
+    hits = [c for c in members if name in (c.__name__, _snake(c.__name__))]
+    if len(hits) != 1:
+        raise ConfigError(
+            f"{where}.type = {printable(repr(name), 60)}: expected one of "
+            f"{', '.join(c.__name__ for c in members)}"
+        )
+    return hits[0]
+
+
+def _reference_key(v: Any) -> str | None:
+    if not isinstance(v, Mapping):
+        return None
+    keys = [k for k in REFERENCES if k in v]
+    return keys[0] if keys else None
+
+
+def _resolve_reference(key: str, v: Mapping[str, Any], allowed: tuple[Any, ...], where: str) -> Any:
+    """Load the data set a reference names (:data:`REFERENCES`) and check the field takes it."""
+    import importlib
+
+    mod, func = REFERENCES[key].split(":")
+    resolver = getattr(importlib.import_module(mod), func)
+    value = resolver(v, where=where)
+    if not any(isinstance(a, type) and isinstance(value, a) for a in allowed):
+        raise ConfigError(
+            f"{where}.{key}: this field takes "
+            f"{' or '.join(getattr(a, '__name__', str(a)) for a in allowed)}, not a "
+            f"{type(value).__name__}"
+        )
+    return value
+
+
 def _build_params(cls: type, data: Any, where: str) -> Any:
     hints = typing.get_type_hints(cls)
     label = where or cls.__name__
@@ -355,8 +405,15 @@ def _build_params(cls: type, data: Any, where: str) -> Any:
         v = data[f.name]
         hint = hints.get(f.name, Any)
         at = f"{prefix}{f.name}"
-        if is_parameters(hint):
+        members = _parameter_union(hint)
+        ref = _reference_key(v)
+        if ref is not None:
+            kwargs[f.name] = _resolve_reference(ref, v, members or (hint,), at)
+        elif is_parameters(hint):
             kwargs[f.name] = _build_params(typing.cast(type, hint), v, at)
+        elif members and isinstance(v, Mapping):
+            sub = members[0] if "type" not in v else _resolve_member(members, v["type"], at)
+            kwargs[f.name] = _build_params(sub, {k: x for k, x in v.items() if k != "type"}, at)
         elif isinstance(v, Mapping):
             base = hint if isinstance(hint, type) and hint is not Any else None
             if "type" not in v:

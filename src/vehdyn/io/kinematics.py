@@ -335,3 +335,164 @@ def axle_table_preset(
     if cached is not None:
         save_axle_table(table, cached, source=f"axle preset {name} ({spec['hardpoints']})")
     return table
+
+
+# --------------------------------------------------- axle tables referenced by vehicle presets
+
+TABLES_DIR = "tables"
+"""Folder (under ``vehdyn/data/kinematics``) of the pre-built tables of the vehicle presets."""
+
+_REFERENCE_KEYS = ("axle_table", "travel", "n_s", "n_u")
+_TABLE_MEMO: dict[tuple[Any, ...], Any] = {}
+
+
+def _source_digest() -> bytes:
+    """Digest of the kinematics code a table depends on (an edit there builds new tables)."""
+    import hashlib
+
+    import vehdyn.kinematics.axle_table as at
+    import vehdyn.kinematics.solver as so
+    import vehdyn.kinematics.suspensions as su
+
+    h = hashlib.sha256()
+    for mod in (at, so, su):
+        h.update(Path(str(mod.__file__)).read_bytes())
+    return h.digest()
+
+
+def axle_table_key(name: str, *, travel: tuple[float, float], n_s: int, n_u: int) -> str:
+    """File stem ``<name>-<hash>`` of a preset table: the hash covers the preset entry, its
+    hardpoint and steering files, the grid options, the table format and the kinematics code."""
+    import hashlib
+
+    presets = _axle_presets()
+    if name not in presets:
+        raise ConfigError(f"axle preset {name!r} not found; presets: {', '.join(sorted(presets))}")
+    spec = presets[name]
+    key = hashlib.sha256()
+    key.update(hardpoint_path(spec["hardpoints"]).read_bytes())
+    if spec.get("steering"):
+        key.update(hardpoint_path(spec["steering"]).read_bytes())
+    key.update(
+        repr(
+            (spec, tuple(float(t) for t in travel), int(n_s), int(n_u), AXLE_TABLE_FORMAT)
+        ).encode()
+    )
+    key.update(_source_digest())
+    return f"{name}-{key.hexdigest()[:16]}"
+
+
+def axle_table_reference(ref: Any, *, where: str = "") -> Any:
+    """The table a vehicle file names: ``{axle_table: NAME, travel: [lo, hi], n_s: N, n_u: N}``.
+
+    ``travel`` (default ``[-0.08, 0.08]`` m, the grid of :func:`axle_table_preset`), ``n_s``
+    (33) and ``n_u`` (15) are the grid options.  Looked up, in this order, in this process's
+    memo, among the tables shipped with vehdyn (``vehdyn/data/kinematics/tables``, written by
+    ``python -m vehdyn.io.kinematics``) and in the user cache (``<vehdyn cache>/axle_tables``,
+    unless ``VEHDYN_NO_CACHE``); otherwise built from the hardpoints (seconds to a minute) and
+    stored in the user cache.  The key (:func:`axle_table_key`) covers every input, so an edited
+    hardpoint file or kinematics code never reads a stale table.
+    """
+    at = f"{where}." if where else ""
+    unknown = [k for k in ref if k not in _REFERENCE_KEYS]
+    if unknown:
+        raise ConfigError(
+            f"unknown key {at}{unknown[0]!r}; allowed keys: {', '.join(_REFERENCE_KEYS)}"
+        )
+    name = ref["axle_table"]
+    if not isinstance(name, str):
+        raise ConfigError(f"{at}axle_table = {printable(repr(name), 60)}: expected a preset name")
+    travel = ref.get("travel", [-0.08, 0.08])
+    ok = (
+        isinstance(travel, list | tuple)
+        and len(travel) == 2
+        and all(isinstance(t, int | float) and not isinstance(t, bool) for t in travel)
+        and travel[0] < 0.0 < travel[1]
+    )
+    if not ok:
+        raise ConfigError(
+            f"{at}travel = {printable(repr(travel), 60)}: expected [rebound < 0, jounce > 0] [m]"
+        )
+    sizes = {}
+    for k, dflt in (("n_s", 33), ("n_u", 15)):
+        n = ref.get(k, dflt)
+        if not isinstance(n, int) or isinstance(n, bool) or n < 3:
+            raise ConfigError(f"{at}{k} = {printable(repr(n), 60)}: expected an integer >= 3")
+        sizes[k] = n
+    opts = {"travel": (float(travel[0]), float(travel[1])), **sizes}
+    memo = (name, opts["travel"], opts["n_s"], opts["n_u"])
+    if memo in _TABLE_MEMO:
+        return _TABLE_MEMO[memo]
+    try:
+        stem = axle_table_key(name, **opts)
+    except ConfigError as exc:
+        raise ConfigError(f"{at}axle_table: {exc}") from None
+    shipped = tables_dir() / f"{stem}.npz"
+    if shipped.is_file():
+        table = load_axle_table(shipped)
+    else:
+        table = axle_table_preset(name, cache_dir=_user_table_cache(), **opts)
+    _TABLE_MEMO[memo] = table
+    return table
+
+
+def tables_dir() -> Path:
+    """Folder of the tables shipped with vehdyn (``vehdyn/data/kinematics/tables``)."""
+    from vehdyn.kinematics.data import AXLE_PRESETS
+
+    return hardpoint_path(AXLE_PRESETS).parent / TABLES_DIR
+
+
+def _user_table_cache() -> Path | None:
+    import os
+
+    from vehdyn.cache import ENV_OFF, cache_dir
+
+    if os.environ.get(ENV_OFF, "").strip() not in ("", "0"):
+        return None
+    return cache_dir().parent / "axle_tables"
+
+
+def write_shipped_tables(refs: list[dict[str, Any]]) -> list[Path]:
+    """Build the tables ``refs`` name into :func:`tables_dir` (maintainers, after a change of
+    hardpoints or kinematics code); files of the same presets with another key are removed."""
+    out = []
+    folder = tables_dir()
+    for ref in refs:
+        opts = {
+            "travel": tuple(float(t) for t in ref.get("travel", (-0.08, 0.08))),
+            "n_s": int(ref.get("n_s", 33)),
+            "n_u": int(ref.get("n_u", 15)),
+        }
+        stem = axle_table_key(ref["axle_table"], **opts)
+        path = folder / f"{stem}.npz"
+        if not path.is_file():
+            table = axle_table_preset(ref["axle_table"], **opts)
+            save_axle_table(table, path, source=f"axle preset {ref['axle_table']}, {opts}")
+            path.chmod(0o644)  # package data: readable by everyone (mkstemp makes it 0600)
+        out.append(path)
+    keep = {q.name for q in out}
+    names = {str(r["axle_table"]) for r in refs}
+    for old in folder.glob("*.npz"):
+        if old.name not in keep and old.name.rsplit("-", 1)[0] in names:
+            old.unlink()
+    return out
+
+
+def vehicle_table_refs() -> list[dict[str, Any]]:
+    """Every ``{axle_table: ...}`` reference of the built-in vehicle presets."""
+    from vehdyn.io.catalog import list_presets, presets_root
+
+    refs: list[dict[str, Any]] = []
+    for name in list_presets().get("vehicle", []):
+        raw = load_yaml(presets_root() / "vehicle" / f"{name}.yaml")
+        for axle in ("front", "rear"):
+            kin = raw["params"][axle]["kin"]
+            if isinstance(kin, dict) and "axle_table" in kin and kin not in refs:
+                refs.append(dict(kin))
+    return refs
+
+
+if __name__ == "__main__":  # python -m vehdyn.io.kinematics: refresh the shipped tables
+    for q in write_shipped_tables(vehicle_table_refs()):
+        print(q)  # noqa: T201 - a maintainer's script

@@ -30,6 +30,7 @@ BUILTIN_AXLES = {
     "sedan": (None, "sedan_rear_semi_trailing_arm"),
     "coach": (None, "coach_rear_solid_axle"),
     "coach_watt": (None, "coach_rear_watt_axle"),
+    "coach61": ("coach_front_double_wishbone", "coach61_rear_solid_axle"),
     "truck": ("truck_front_leaf_spring", None),
 }
 """Vehicle -> (front, rear) hardpoint file names (``None``: not provided)."""
@@ -38,6 +39,7 @@ STEERING = {
     "midsize_front_double_wishbone": "midsize_rack_and_pinion",
     "compact_front_mcpherson": "compact_rack_and_pinion",
     "midsize_front_mcpherson": "midsize_rack_and_pinion",
+    "coach_front_double_wishbone": "coach_rack_and_pinion",
 }
 """Steered hardpoint set -> its steering-box file (``RackPinionParams``)."""
 

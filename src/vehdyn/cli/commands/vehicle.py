@@ -7,7 +7,7 @@ Examples::
     vehdyn vehicle plot lfdm_sedan --out sedan.png
 
 ``check`` loads the file (every field validated: positive masses, positive-definite inertia
-tensor, CG between the axles, track wider than the tire), solves the static equilibrium on a
+tensor, CG between the axles, track wider than the tire and than the twin-tire spacing), solves the static equilibrium on a
 level road and prints the wheel loads; errors are one line naming the field.
 """
 
@@ -43,16 +43,25 @@ def run(args: argparse.Namespace) -> int:
     data = veh.load_vehicle(args.vehicle)
     if args.action == "check":
         p = veh.vehicle_params(data)
-        eq = veh.static_equilibrium(veh.MODEL, p)
+        model = veh.vehicle_model_for(data)
+        eq = veh.static_equilibrium(model, p)
         import jax
 
-        y = jax.jit(veh.MODEL.output_fn)(0.0, eq["x0"], eq["inputs"], p)
+        y = jax.jit(model.output_fn)(0.0, eq["x0"], eq["inputs"], p)
         Fz = np.asarray(y["F_z"])
         c = data.chassis
         m_tot = float(c.m) + 2 * float(data.front.m_u) + 2 * float(data.rear.m_u)
         print(f"{args.vehicle}: ok")
         print(
             f"  mass {m_tot:.1f} kg (sprung {float(c.m):.1f} kg), wheelbase {float(c.a1 + c.a2):.3f} m"
+        )
+        kinds = [
+            getattr(ax.kin, "mechanism", "strut") + (" (twin tires)" if ax.tires == 2 else "")
+            for ax in (data.front, data.rear)
+        ]
+        print(
+            f"  front {kinds[0]}, rear {kinds[1]}; {type(data.front.spring).__name__}s; driven "
+            f"axle {veh.driven_axle(data)} (xi_drive {float(data.xi_drive):.3g})"
         )
         print(
             "  static wheel loads [N]: "

@@ -33,3 +33,12 @@ presets:
     hardpoints: coach_rear_solid_axle
   coach_rear_watt:
     hardpoints: coach_rear_watt_axle
+  coach61_front:
+    hardpoints: coach_front_double_wishbone
+    steering: coach_rack_and_pinion
+    anti_roll_bar:
+      bar_pivot: [-0.40, 0.55, 0.28]
+      lever_end: [-0.05, 0.80, 0.28]
+      link_point: [-0.05, 0.82, 0.60]
+  coach61_rear:
+    hardpoints: coach61_rear_solid_axle

@@ -34,6 +34,7 @@ __all__ = [
     "design_toe",
     "geometry",
     "half_track",
+    "static_tire_loads",
     "static_wheel_loads",
     "travel_range",
 ]
@@ -172,14 +173,28 @@ def design_positions(data: VehicleData) -> Any:
     """Design wheel-centre positions relative to the sprung CG, chassis axes, (4, 3) [m].
 
     The wheel centres stand at the loaded tire radius ``r0 - dz_static`` above the ground in the
-    design position (static deflection at the static wheel load, Eq. (2.36) inverted).
+    design position (static deflection at the static tire load, Eq. (2.36) inverted).
     """
     c = data.chassis
     x = jnp.stack([c.a1, c.a1, -c.a2, -c.a2])
     ht = per_corner(half_track(data.front.kin), half_track(data.rear.kin))
     tp = per_corner(data.front.tire, data.rear.tire)
-    r_w = tp.r0 - tire.static_deflection(static_wheel_loads(data), tp)
+    # presets engineer: a cambered wheel (design camber of a table) touches the ground with
+    # r_S = r_w / cos(gamma); its deflection (r0 - r_S) cos(gamma) is the static one for
+    # r_w = r0 cos(gamma) - dz_static (Eqs. (2.18)-(2.20); 1 for the upright strut corners)
+    rot0 = geometry(data, jnp.zeros(4), jnp.zeros(())).rot
+    cos_g = jnp.sqrt(1.0 - rot0[:, 2, 1] ** 2)
+    r_w = tp.r0 * cos_g - tire.static_deflection(static_tire_loads(data), tp)
     return jnp.stack([x, SIDE * ht - c.y_cg, r_w - c.h_cg], axis=-1)
+
+
+def static_tire_loads(data: VehicleData) -> Any:
+    """Static load (4,) [N] of one tire: the wheel load shared by the twin tires of a corner.
+
+    (presets engineer: twin tires, :mod:`vehdyn.models.vehicle.twin`.)
+    """
+    n = per_corner(float(data.front.tires), float(data.rear.tires))
+    return static_wheel_loads(data) / n
 
 
 def brake_torque(twist: Any, omega_rel: Any, demand: Any, bp: BrakeParams) -> tuple[Any, Any]:

@@ -40,6 +40,8 @@ import jax.numpy as jnp
 
 from vehdyn import tire
 from vehdyn.core.multibody import RigidBody, assemble, solve_spd
+from vehdyn.models.vehicle import springs as _springs
+from vehdyn.models.vehicle import twin as _twin
 from vehdyn.models.vehicle.aero import aero_loads
 from vehdyn.models.vehicle.chassis import angle_rates, rotation, skew, vee
 from vehdyn.models.vehicle.corner import (
@@ -124,17 +126,54 @@ def kinematics(data: Any, s: Any, u: Any, sd: Any, ud: Any) -> dict[str, Any]:
 
 
 def static_spring_forces(data: Any) -> Any:
-    """Spring forces (4,) [N] that carry the static sprung loads in the design position.
+    """Spring forces (4,) [N] that carry the static loads in the design position.
 
-    From the travel equations at rest: ``(F_z - m_u g) dr_z/ds = -F_s dl_s/ds`` at ``s = 0``
-    (the spring preload "from the static equilibrium", Eq. (3.54) in 3-D).
+    The travel equations at rest (the spring preload "from the static equilibrium", Eq. (3.54)
+    in 3-D): ``sum_i F_s,i dl_i/ds_j + Q_j = 0`` with the generalised forces ``Q_j`` of the
+    static tire loads ``F_z,i e_z`` at the contact points and of the unsprung weights,
+    ``Q_j = sum_i (F_z,i e_z - m_u,i g e_z) . D_ij + T_i . W_ij`` (``D``, ``W`` the partial
+    velocities of the carriers, ``T_i`` the load's torque about the wheel centre without its
+    axial part, which acts on the wheel spin).  On an independent suspension only ``i = j``
+    counts; on a solid axle each spring length depends on both travels and the 2 x 2 system of
+    the axle is solved (Cramer's rule, written out: no linear-algebra call in the step loop).
     """
     s0 = jnp.zeros(4)
-    jac = jax.jacfwd(lambda s: geometry(data, s, jnp.zeros(())))(s0)
-    dz = jnp.diagonal(jac.r[:, 2, :])
-    dl = jnp.diagonal(jac.spring_length)
+
+    def geo_of(s: Any) -> Any:
+        return geometry(data, s, jnp.zeros(()))._replace(in_range=jnp.zeros(4))
+
+    geo0 = geo_of(s0)
+    jac = jax.jacfwd(geo_of)(s0)
+    R = geo0.rot
+    Rt = jnp.swapaxes(R, -1, -2)
+    # partial angular velocities vee(dR/ds_j R^T): (4, 3, 4)
+    W = vee(
+        jnp.sum(jac.rot[:, :, :, None, :] * Rt[:, None, :, :, None], axis=2).transpose(0, 3, 1, 2)
+    )
+    W = W.transpose(0, 2, 1)
+    e_y = R[:, :, 1]
+    e_z = jnp.array([0.0, 0.0, 1.0])
+    e_x = jnp.cross(e_y, e_z)
+    e_x = e_x / jnp.linalg.norm(e_x, axis=-1, keepdims=True)
+    e_zR = jnp.cross(e_x, e_y)
+    e_zR = e_zR / jnp.linalg.norm(e_zR, axis=-1, keepdims=True)
+    r_w = design_positions(data)[:, 2] + data.chassis.h_cg  # wheel-centre height
+    lever = -(r_w / e_zR[:, 2])[:, None] * e_zR  # contact point - wheel centre (level road)
+    Fz = static_wheel_loads(data)
     m_u = per_corner(data.front.m_u, data.rear.m_u)
-    return (static_wheel_loads(data) - m_u * data.g) * dz / (-dl)
+    F = (Fz - m_u * data.g)[:, None] * e_z  # tire load and unsprung weight on each carrier
+    T = jnp.cross(lever, Fz[:, None] * e_z)
+    T = T - jnp.sum(T * e_y, axis=-1, keepdims=True) * e_y
+    Q = jnp.einsum("ik,ikj->j", F, jac.r) + jnp.einsum("ik,ikj->j", T, W)
+    b = -Q
+    J = jac.spring_length  # J[i, j] = dl_i/ds_j
+    out = []
+    for k in (0, 2):
+        a11, a12 = J[k, k], J[k + 1, k]  # equation of travel k: a11 F_k + a12 F_k+1 = b_k
+        a21, a22 = J[k, k + 1], J[k + 1, k + 1]
+        det = a11 * a22 - a12 * a21
+        out += [(b[k] * a22 - a12 * b[k + 1]) / det, (a11 * b[k + 1] - a21 * b[k]) / det]
+    return jnp.stack(out)
 
 
 def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> dict[str, Any]:
@@ -174,12 +213,38 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
             road, rM, vM, Ec[:, 1], Ec[:, 0], Ec[:, 2], wE, om, tpc, deflection=(xe_c, ye_c)
         )
 
+    # --- presets engineer: twin tires (vehdyn.models.vehicle.twin). The tire of `tire_defl`
+    # sits twin_spacing/2 outboard of the hub on twin corners (0 otherwise); the inner twins
+    # are evaluated below and added. Static branch: the layout has `twin_defl` or not.
+    twins = hasattr(x, "twin_defl")
+    _twin.check_layout(d, twins)
+    if twins:
+        r_T_E, v_T_E = _twin.shift(r_M_E, v_M_E, E, w_E, _twin.outer_offset(d), SIDE)
+    else:
+        r_T_E, v_T_E = r_M_E, v_M_E
+    # --- end twin tires
     wf = jax.vmap(one, in_axes=(0, 0, 0, 0, 0, 0, 0, 0))(
-        r_M_E, v_M_E, E, w_E, x.wheel_spin, tp, xe, ye
+        r_T_E, v_T_E, E, w_E, x.wheel_spin, tp, xe, ye
     )
     F_t = _rows(wf.force, At)  # chassis axes (4,3)
     lever = _rows(wf.contact.P - r_M_E, At)
     T_M = _cross(lever, F_t) + _rows(wf.torque, At)  # tire torque about the wheel centre
+    if twins:  # --- presets engineer: the inner twin tires of the rear corners
+        rr_ = slice(2, 4)
+        r_I, v_I = _twin.shift(
+            r_M_E[rr_], v_M_E[rr_], E[rr_], w_E[rr_], _twin.inner_offset(d), SIDE[rr_]
+        )
+        tp_r = per_corner(d.front.tire, d.rear.tire)
+        tp_r = jax.tree_util.tree_map(lambda a: a[rr_], tp_r)
+        wi = jax.vmap(one)(
+            r_I, v_I, E[rr_], w_E[rr_], x.wheel_spin[rr_], tp_r,
+            x.twin_defl[:, 0], x.twin_defl[:, 1],
+        )  # fmt: skip
+        F_i = _rows(wi.force, At)
+        T_i = _cross(_rows(wi.contact.P - r_M_E[rr_], At), F_i) + _rows(wi.torque, At)
+        F_t = F_t.at[rr_].add(F_i)
+        T_M = T_M.at[rr_].add(T_i)
+    # --- end twin tires
     e_y = R[:, :, 1]
     T_ax = jnp.sum(T_M * e_y, axis=-1)
 
@@ -240,7 +305,9 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     # spring compression from the design length (tables give absolute lengths, struts 0 at s = 0)
     geo0 = geometry(d, jnp.zeros(4), jnp.zeros(()))
     u_s = geo0.spring_length - geo.spring_length
-    F_spring = static_spring_forces(d) + type(spring).force(spring, u_s)
+    # presets engineer: steel springs carry the static preload plus Eq. (5.32); a
+    # level-controlled air spring takes the static load as its levelled state (springs.py)
+    F_spring = _springs.spring_force(spring, u_s, static_spring_forces(d))
     F_stop = type(bump).force(bump, u_s) - type(rebound).force(rebound, -u_s)
     F_damp = type(damper).force(damper, 0.0, -k["damper_rate"])
     F_elem = F_spring + F_stop
@@ -267,6 +334,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         "susp_rate": s_dd,
         "wheel_spin": spin_dot,
         "tire_defl": wf.d_deflection,
+        **({"twin_defl": wi.d_deflection} if twins else {}),  # presets engineer: twin tires
         "brake_twist": twist_rate,
         "rack": rack_rate,
     }
@@ -301,12 +369,17 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         "attach_pos": att_pos, "attach_vel": att_vel, "attach_acc": att_acc,
         "corner_xy": corners_E,
     }  # fmt: skip
+    if twins:  # presets engineer: corner outputs of a twin pair are sums over its two tires
+        out["F_z_twin"] = jnp.stack([wf.F_z[2:], wi.F_z], axis=-1)
+        for k_, a_, b_ in (("F_z", wf.F_z, wi.F_z), ("F_x", wf.F_x, wi.F_x),
+                           ("F_y", wf.F_y, wi.F_y), ("M_aligning", wf.M_z, wi.M_z)):  # fmt: skip
+            out[k_] = a_.at[2:].add(b_)
     # energy bookkeeping (tests, studies): vehicle energy and the powers that change it
     zv = jnp.concatenate([v_b, w_b, sd])
     E_kin = 0.5 * zv @ (M @ zv) + 0.5 * jnp.sum(Th_w * x.wheel_spin**2)
     E_grav = g * (ch.m * x.r_cg[2] + jnp.sum(m_u * r_M_E[:, 2]))
     E_spring = jnp.sum(
-        (static_spring_forces(d) + spring.F_0) * u_s + _progressive_potential(u_s, spring)
+        _springs.spring_potential(spring, u_s, static_spring_forces(d))
         + _stop_potential(u_s, bump) + _stop_potential(-u_s, rebound)
     ) + 0.25 * jnp.sum(c_arb * twist_arb**2)  # fmt: skip
     om_w = w_c + (x.wheel_spin - jnp.sum(w_c * e_y, axis=-1))[:, None] * e_y
@@ -317,16 +390,6 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         "dx": dx, "out": out, "in_range": geo.in_range, "M": M, "Q": Q, "wf": wf,
         "energy": energy,
     }  # fmt: skip
-
-
-def _progressive_potential(u: Any, sp: Any) -> Any:
-    """Potential of Eq. (5.32) above the preload: ``int_0^u progressive_force``."""
-    c = sp.F_R / sp.x_R
-    a = sp.p5 / sp.x_R
-    au = jnp.abs(u)
-    safe_a = jnp.where(a > 1e-9, a, 1.0)
-    exact = c * (1.0 - sp.p5) * (-au / safe_a - jnp.log1p(-safe_a * au) / safe_a**2)
-    return jnp.where(a > 1e-9, exact, 0.5 * c * u * u)
 
 
 def _stop_potential(u: Any, st: Any) -> Any:

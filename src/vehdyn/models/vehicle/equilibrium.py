@@ -22,7 +22,7 @@ import numpy as np
 
 from vehdyn import tire
 from vehdyn.core.errors import SimulationError
-from vehdyn.models.vehicle.corner import static_wheel_loads
+from vehdyn.models.vehicle.corner import static_tire_loads
 from vehdyn.models.vehicle.params import VehicleParams, per_corner
 
 __all__ = ["static_equilibrium"]
@@ -68,8 +68,7 @@ def static_equilibrium(
         inp[k_] = jnp.broadcast_to(jnp.asarray(val, float), inp[k_].shape)
     u = ilay.pack(inp)
     tp = per_corner(d.front.tire, d.rear.tire)
-    Fz0 = static_wheel_loads(d)
-    r_w = np.asarray(tp.r0 - tire.static_deflection(Fz0, tp))
+    r_w = np.asarray(tp.r0 - tire.static_deflection(static_tire_loads(d), tp))
     z_road = float(p.road.height(jnp.asarray(x), jnp.asarray(y)))
     spin0 = v / (np.asarray(tp.r0) - (np.asarray(tp.r0) - r_w) / 3.0)
     base = {
@@ -84,11 +83,16 @@ def static_equilibrium(
         "brake_twist": np.zeros(4),
         "rack": np.zeros(()),
     }
+    twins = "twin_defl" in states.names  # presets engineer: inner twin tires (rear)
+    if twins:
+        base["twin_defl"] = np.zeros((2, 2))
     moving = v > 0.0
     # unknowns: z, roll, pitch, travels (7); then, moving: tread deflections (8) and spins (4);
     # parked: brake twists (4) and a common longitudinal tread deflection plus one lateral per
     # axle (3) -- the parked vehicle is statically indeterminate, this is the natural choice
     n_y = 19 if moving else 14
+    if twins and moving:
+        n_y += 4  # the inner twins' tread deflections (parked: they share the outer ones')
 
     base_j = {k_: jnp.asarray(val, dtype=jnp.float64) for k_, val in base.items()}
 
@@ -146,10 +150,14 @@ def _assemble(yv: Any, base: dict[str, Any], model: Any, moving: bool) -> Any:
     if moving:
         st["tire_defl"] = yv[7:15].reshape(4, 2)
         st["wheel_spin"] = st["wheel_spin"] + yv[15:19]
+        if "twin_defl" in st:
+            st["twin_defl"] = yv[19:23].reshape(2, 2)
     else:
         st["brake_twist"] = yv[7:11]
         ye = jnp.stack([yv[12], yv[12], yv[13], yv[13]])
         st["tire_defl"] = jnp.stack([jnp.full(4, yv[11]), ye], axis=-1)
+        if "twin_defl" in st:
+            st["twin_defl"] = st["tire_defl"][2:]
     return model.states.pack(st)
 
 
@@ -161,6 +169,8 @@ def _residual(yv: Any, base: dict[str, Any], u: Any, p: Any, model: Any, moving:
     parts = [dx.v_b[2:3], dx.w_b[0:2], dx.susp_rate]
     if moving:
         parts += [dx.tire_defl.reshape(-1), dx.wheel_spin]
+        if "twin_defl" in model.states.names:
+            parts.append(dx.twin_defl.reshape(-1))
     else:
         parts += [dx.wheel_spin, dx.v_b[0:2], dx.w_b[2:3]]
     return jnp.concatenate(parts)

@@ -27,12 +27,15 @@ from vehdyn.models.vehicle.params import CORNERS, VehicleParams
 
 __all__ = [
     "STATES",
+    "TWIN_STATES",
     "input_layout",
     "input_table",
     "output_layout",
     "vehicle_block",
+    "vehicle_block_for",
     "vehicle_inputs",
     "vehicle_model",
+    "vehicle_model_for",
 ]
 
 XYZ = ("x", "y", "z")
@@ -56,6 +59,14 @@ STATES = SignalLayout.of(
     Signal("rack", "m", "rack travel (+ = left turn)"),
 )  # fmt: skip
 
+TWIN_STATES = SignalLayout.of(
+    "VehicleTwinState",
+    *STATES.signals,
+    Signal("twin_defl", "m", "inner twin tires' tread deflection x_e, y_e (rear corners)",
+           (2, 2), (("rl", "rr"), ("x", "y"))),
+)  # fmt: skip
+"""States of a vehicle with twin rear tires (presets engineer; :mod:`.twin`)."""
+
 
 @functools.cache
 def input_layout(attach: tuple[str, ...]) -> SignalLayout:
@@ -75,8 +86,12 @@ def input_layout(attach: tuple[str, ...]) -> SignalLayout:
 
 
 @functools.cache
-def output_layout(attach: tuple[str, ...]) -> SignalLayout:
-    """Outputs of the vehicle block; ``attach_pos/vel/acc`` have one row per attachment point."""
+def output_layout(attach: tuple[str, ...], twin_rear: bool = False) -> SignalLayout:
+    """Outputs of the vehicle block; ``attach_pos/vel/acc`` have one row per attachment point.
+
+    With ``twin_rear`` the per-corner tire outputs of the rear corners are sums over the twin
+    pair, and ``F_z_twin`` (2, 2) gives the outer and inner tires' loads.
+    """
     sigs = [
         Signal("x", "m", "CG x, earth"), Signal("y", "m", "CG y, earth"),
         Signal("z", "m", "CG z, earth"),
@@ -114,6 +129,11 @@ def output_layout(attach: tuple[str, ...]) -> SignalLayout:
             Signal("attach_vel", "m/s", "attachment point velocity, earth", (n, 3), (attach, XYZ)),
             Signal("attach_acc", "m/s^2", "attachment point acceleration, earth", (n, 3), (attach, XYZ)),
         ]  # fmt: skip
+    if twin_rear:
+        sigs.append(
+            Signal("F_z_twin", "N", "wheel loads of the outer and inner rear twin tires", (2, 2),
+                   (("rl", "rr"), ("outer", "inner")))
+        )  # fmt: skip
     return SignalLayout.of("VehicleOutput", *sigs)
 
 
@@ -121,8 +141,11 @@ FEEDTHROUGH_INPUTS = ("delta_sw", "M_drive", "M_brake", "wind", "F_attach")
 
 
 @functools.cache
-def vehicle_block(attach: tuple[str, ...] = ()) -> Block:
+def vehicle_block(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Block:
     """The vehicle block with the attachment points ``attach`` (labels; cached per tuple).
+
+    ``twin_rear``: the state layout with the inner twin tires of the rear axle (``twin_defl``)
+    for vehicles with ``rear.tires = 2`` (:func:`vehicle_model_for` picks it from the data).
 
     Feed-through: the accelerations ``a_x``, ``a_y``, ``a_z``, ``attach_acc`` depend on every
     input in the same instant; the tire and corner outputs (``F_z``, ``F_x``, ``F_y``, slips,
@@ -132,7 +155,7 @@ def vehicle_block(attach: tuple[str, ...] = ()) -> Block:
     """
     attach = tuple(attach)
     n = len(attach)
-    ilay, olay = input_layout(attach), output_layout(attach)
+    ilay, olay = input_layout(attach), output_layout(attach, bool(twin_rear))
     all_in = tuple(i for i in FEEDTHROUGH_INPUTS if i in ilay.names)
 
     def run(t: Any, x: Any, u: Any, p: VehicleParams) -> dict[str, Any]:
@@ -163,9 +186,12 @@ def vehicle_block(attach: tuple[str, ...] = ()) -> Block:
     ft["T_brake"] = ("delta_sw", "M_brake")
     if n:
         ft["attach_acc"] = all_in
+    if twin_rear:
+        ft["F_z_twin"] = ("delta_sw",)
+    name = "vehicle" if n == 0 else "vehicle_" + "_".join(attach)
     return Block(
-        name="vehicle" if n == 0 else "vehicle_" + "_".join(attach),
-        states=STATES,
+        name=name + ("_twin" if twin_rear else ""),
+        states=TWIN_STATES if twin_rear else STATES,
         inputs=ilay,
         outputs=olay,
         params_type=VehicleParams,
@@ -177,12 +203,25 @@ def vehicle_block(attach: tuple[str, ...] = ()) -> Block:
 
 
 @functools.cache
-def vehicle_model(attach: tuple[str, ...] = ()) -> Model:
+def vehicle_model(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Model:
     """The vehicle block alone as a model (its own signal names; cached per ``attach``)."""
-    blk = vehicle_block(tuple(attach))
+    blk = vehicle_block(tuple(attach), bool(twin_rear))
     model = blk.as_model(blk.name)
     object.__setattr__(model, "block", blk)
     return model
+
+
+def vehicle_model_for(data: Any, attach: tuple[str, ...] = ()) -> Model:
+    """The vehicle model whose state layout fits ``data`` (a ``VehicleData`` or
+    ``VehicleParams``): twin-tire states for ``rear.tires = 2``."""
+    d = getattr(data, "vehicle", data)
+    return vehicle_model(tuple(attach), int(d.rear.tires) == 2)
+
+
+def vehicle_block_for(data: Any, attach: tuple[str, ...] = ()) -> Block:
+    """The vehicle block whose state layout fits ``data`` (see :func:`vehicle_model_for`)."""
+    d = getattr(data, "vehicle", data)
+    return vehicle_block(tuple(attach), int(d.rear.tires) == 2)
 
 
 def _layout_of(model: Any) -> SignalLayout:

@@ -19,7 +19,8 @@ import numpy as np
 from vehdyn import tire
 from vehdyn.core.errors import ParameterError
 from vehdyn.core.params import ParamsBase, param, parameters
-from vehdyn.elements import BumpStop, DigressiveDamper, ProgressiveSpring
+from vehdyn.elements import AirSpring, BumpStop, DigressiveDamper, ProgressiveSpring
+from vehdyn.kinematics.axle_table import AxleTable
 
 __all__ = [
     "CORNERS",
@@ -112,13 +113,16 @@ class BrakeParams(ParamsBase):
 class AxleParams(ParamsBase):
     """One axle: kinematics, force elements, unsprung bodies, tire and brake (left = right)."""
 
-    kin: StrutKinematics = param(
+    kin: StrutKinematics | AxleTable = param(
         "",
-        "corner kinematics (left corner; right mirrored): a StrutKinematics or, from Python, "
-        "a vehdyn.kinematics.axle_table.AxleTable",
+        "corner kinematics (left corner; right mirrored): a StrutKinematics or an "
+        "vehdyn.kinematics.axle_table.AxleTable (in a file: {axle_table: PRESET, travel: "
+        "[lo, hi], n_s: N, n_u: N}, the presets of data/kinematics/axle_tables.yaml)",
     )
-    spring: ProgressiveSpring = param(
-        "", "suspension spring per corner; F_0 is the preload *beyond* the static one"
+    spring: ProgressiveSpring | AirSpring = param(
+        "",
+        "suspension spring per corner: a ProgressiveSpring (F_0 is the preload *beyond* the "
+        "static one) or a level-controlled AirSpring (in a file: type: AirSpring)",
     )
     damper: DigressiveDamper = param(
         "", "suspension damper per corner (compression p1,p2; rebound p3,p4)"
@@ -131,12 +135,33 @@ class AxleParams(ParamsBase):
         "kg m^2", "unsprung inertia (diagonal, carrier axes), spin part excluded", ge=0
     )
     Theta_w: float = param("kg m^2", "wheel spin inertia about its axle", gt=0)
-    tire: tire.TMeasyParams = param("", "TMeasy tire of this axle")
+    tire: tire.TMeasyParams = param("", "TMeasy tire of this axle (one of a twin pair)")
+    tires: int = param(
+        "", "tires per wheel: 1, or 2 for twin tires (an inner and an outer tire)", static=True
+    )
+    twin_spacing: float = param(
+        "m",
+        "twin tires: lateral distance of the inner and outer tire centre planes (the hub "
+        "centre plane lies midway); 0 with one tire per wheel",
+        ge=0,
+    )
     brake: BrakeParams = param("", "brake stick-slip law")
 
     def _validate(self) -> None:
         if np.shape(self.Theta_u) != (3,):
             self._fail("Theta_u", "the three principal moments (Ixx, Iyy, Izz)", 0.0)
+        if self.tires not in (1, 2):
+            raise ParameterError(
+                f"AxleParams.tires = {self.tires!r}: expected 1 (single) or 2 (twin tires)"
+            )
+        if self.tires == 1:
+            self._require("twin_spacing", self.twin_spacing == 0.0, "0 with one tire per wheel")
+        else:
+            self._require(
+                "twin_spacing",
+                self.twin_spacing >= self.tire.b,
+                lambda i: f">= the tire width {float(self.tire.b):.4g} m (twin tires side by side)",
+            )
 
 
 @parameters
@@ -180,23 +205,47 @@ class VehicleData(ParamsBase):
     rear: AxleParams = param("", "rear axle")
     steering: SteeringParams = param("", "steering system")
     aero: AeroParams = param("", "aerodynamics")
+    xi_drive: float = param(
+        "-",
+        "front-axle share of the drive torque (1 FWD, 0 RWD, between: fixed 4WD split); the "
+        "vehicle itself takes per-wheel M_drive: read by the powertrain and the manoeuvres "
+        "(vehdyn.models.vehicle.drive_torques)",
+        ge=0,
+        le=1,
+    )
     g: float = param("m/s^2", "gravity", gt=0)
 
     def _validate(self) -> None:
         for name in ("front", "rear"):
             ax = getattr(self, name)
-            if isinstance(ax.kin, StrutKinematics) and float(ax.kin.half_track) < 0.5 * float(
-                ax.tire.b
-            ):
-                self._fail_axle(
-                    name, "kin.half_track", f">= half the tire width {0.5 * float(ax.tire.b):.4g}"
+            half = (
+                float(ax.kin.half_track)
+                if isinstance(ax.kin, StrutKinematics)
+                else abs(float(np.asarray(ax.kin.design_r)[1]))
+            )
+            # the inner tire of a pair stands at half - spacing/2 from the centre line
+            need = 0.5 * float(ax.tire.b) + 0.5 * float(ax.twin_spacing) * (ax.tires == 2)
+            if half < need:
+                what = (
+                    f"half the twin-tire spacing + half the tire width = {need:.4g} m (the "
+                    "inner tires would cross the centre line)"
+                    if ax.tires == 2
+                    else f"half the tire width {need:.4g} m"
                 )
-
-    def _fail_axle(self, axle: str, field: str, expected: str) -> None:
-        value = getattr(getattr(self, axle).kin, field.split(".")[-1])
-        raise ParameterError(
-            f"VehicleData.{axle}.{field} = {float(value):.6g} [m]: expected {expected}"
-        )
+                field = "kin.half_track" if isinstance(ax.kin, StrutKinematics) else "kin"
+                raise ParameterError(
+                    f"VehicleData.{name}.{field} = {half:.6g} [m] (half track): expected >= {what}"
+                )
+        if self.front.tires != 1:
+            raise ParameterError(
+                f"VehicleData.front.tires = {self.front.tires}: twin tires are supported on the "
+                "rear axle only"
+            )
+        if type(self.front.spring) is not type(self.rear.spring):
+            raise ParameterError(
+                f"VehicleData.rear.spring: a {type(self.rear.spring).__name__}, the front axle "
+                f"has a {type(self.front.spring).__name__}: expected the same kind on both axles"
+            )
 
 
 @parameters

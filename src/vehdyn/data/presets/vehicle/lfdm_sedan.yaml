@@ -13,6 +13,7 @@ provenance: >-
   tire, undamped (d_R = 0) as in LFDM.
 params:
   g: 9.81
+  xi_drive: 0.5  # the peer's 4WD, fixed 50/50 front/rear split
   chassis:
     m: 1671.26
     Theta: [[296.868, 0.0, 0.0], [0.0, 1119.47, 0.0], [0.0, 0.0, 1242.33]]
@@ -43,6 +44,8 @@ params:
     Theta_u: [0.0, 0.0, 0.0]
     Theta_w: 4.5
     brake: &brake {c: 20000.0, d: 50.0, tau: 0.005}
+    tires: 1
+    twin_spacing: 0.0
     tire: &tire
       r0: 0.3266
       b: 0.245
@@ -103,4 +106,6 @@ params:
     Theta_u: [0.0, 0.0, 0.0]
     Theta_w: 4.5
     brake: *brake
+    tires: 1
+    twin_spacing: 0.0
     tire: *tire
