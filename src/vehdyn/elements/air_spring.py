@@ -49,8 +49,9 @@ class AirSpring(ForceElement):
     p_a: float = param("Pa", "ambient pressure (absolute)", gt=0)
 
     def _validate(self) -> None:
-        # the gas volume must stay positive over any travel a suspension reaches (0.5 m)
-        self._require("V_0", 0.5 * self.A_e < self.V_0, "a volume of more than A_e x 0.5 m")
+        # the gas column V_0 / A_e must outlast the compressions a suspension reaches before its
+        # bump stop (vehicle springs: about 0.1 m)
+        self._require("V_0", 0.1 * self.A_e < self.V_0, "a gas column V_0 / A_e longer than 0.1 m")
 
     def volume(self, u: Any) -> Any:
         """Gas volume [m^3] at the compression ``u`` [m]."""
@@ -70,8 +71,11 @@ class AirSpring(ForceElement):
         if F_s is None:
             raise TypeError("AirSpring.force: the static load F_s (level control) is required")
         P0 = self.static_pressure(F_s) + self.p_a
-        P = P0 * (self.V_0 / self.volume(u)) ** self.n
-        return self.area(u) * (P - self.p_a)
+        V = self.volume(u)
+        # at V <= 0 the spring is blocked and the law has no meaning: NaN, as Eq. (5.32) at its
+        # pole, so that a simulation reports the divergence instead of going on
+        P = P0 * (self.V_0 / jnp.where(V > 0.0, V, 1.0)) ** self.n
+        return jnp.where(V > 0.0, self.area(u) * (P - self.p_a), jnp.nan)
 
     def rate(self, u: Any, *, F_s: Any) -> Any:
         """Tangent stiffness ``dF/du`` [N/m] at ``u`` for the static load ``F_s``."""

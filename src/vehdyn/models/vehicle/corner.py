@@ -154,19 +154,52 @@ def design_toe(kin: Any) -> Any:
 
 
 def static_wheel_loads(data: VehicleData) -> Any:
-    """Static wheel loads ``F_z`` (4,) [N] on a level road: lever rule on the rigid vehicle.
+    """Static wheel loads ``F_z`` (4,) [N] on a level road: statics of the rigid vehicle.
 
-    Sprung axle loads ``m g a2/(a1+a2)`` and ``m g a1/(a1+a2)``, split left/right by the lateral
-    CG offset (``(t/2 + y_cg)/t`` on the left), plus the unsprung weights (Eq. (3.54) in 3-D).
+    Moment balance about the contact points (Eq. (3.54) in 3-D): the sprung weight at the CG,
+    the unsprung weights at the wheel centres, the axle loads at the contact points; each axle's
+    sprung load is split left/right by the lateral CG offset (``(Y + y_cg)/(2 Y)`` on the left,
+    ``Y`` the contact half track), the unsprung weights half and half.  Without toe and camber
+    the contact points lie below the wheel centres and this is the lever rule
+    ``m g a2/(a1+a2)``, ``m g a1/(a1+a2)``; a toed and cambered wheel touches the road a little
+    off its centre (``P - M = -r_S e_zR``, Eqs. (2.14)-(2.20)), which depends on the load
+    through ``r_S``: two fixed-point passes settle it to round-off.
+    (presets engineer: contact points of the axle-table corners.)
     """
     c = data.chassis
     g = data.g
-    L = c.a1 + c.a2
-    axle = jnp.stack([c.a2 / L, c.a2 / L, c.a1 / L, c.a1 / L]) * c.m * g
-    ht = per_corner(half_track(data.front.kin), half_track(data.rear.kin))
-    share = (ht + SIDE * c.y_cg) / (2.0 * ht)
     m_u = per_corner(data.front.m_u, data.rear.m_u)
-    return axle * share + m_u * g
+    ht = per_corner(half_track(data.front.kin), half_track(data.rear.kin))
+    x_M = jnp.stack([c.a1, c.a1, -c.a2, -c.a2])
+    W_s, W_u = c.m * g, m_u * g
+    off = jnp.zeros((4, 3))
+    Fz = None
+    for _ in range(3):
+        X = x_M + off[:, 0]
+        Xf, Xr = 0.5 * (X[0] + X[1]), 0.5 * (X[2] + X[3])
+        Wuf, Wur = W_u[0] + W_u[1], W_u[2] + W_u[3]
+        Ff = (W_s * (0.0 - Xr) + Wuf * (c.a1 - Xr) + Wur * (-c.a2 - Xr)) / (Xf - Xr)
+        Fr = W_s + Wuf + Wur - Ff
+        sprung = jnp.stack([Ff - Wuf, Ff - Wuf, Fr - Wur, Fr - Wur])
+        Y = ht + SIDE * off[:, 1]
+        share = (Y + SIDE * c.y_cg) / (2.0 * Y)
+        Fz = sprung * share + W_u
+        off = _contact_offsets(data, Fz)
+    return Fz
+
+
+def _contact_offsets(data: VehicleData, Fz: Any) -> Any:
+    """Contact point minus wheel centre (4, 3) [m] in the design position for the loads ``Fz``."""
+    tp = per_corner(data.front.tire, data.rear.tire)
+    n = per_corner(float(data.front.tires), float(data.rear.tires))
+    rot0 = geometry(data, jnp.zeros(4), jnp.zeros(())).rot
+    e_y = rot0[:, :, 1]
+    e_x = jnp.cross(e_y, jnp.array([0.0, 0.0, 1.0]))
+    e_x = e_x / jnp.linalg.norm(e_x, axis=-1, keepdims=True)
+    e_zR = jnp.cross(e_x, e_y)
+    e_zR = e_zR / jnp.linalg.norm(e_zR, axis=-1, keepdims=True)
+    r_S = tp.r0 - tire.static_deflection(Fz / n, tp) / e_zR[:, 2]
+    return -r_S[:, None] * e_zR
 
 
 def design_positions(data: VehicleData) -> Any:
