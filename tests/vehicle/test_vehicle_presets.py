@@ -204,7 +204,7 @@ def _variant(tmp_path, name: str, edit) -> str:
         (
             lambda p: p["front"].update(spring={"F_0": 0.0, "F_R": 9e3, "x_R": 0.05, "p5": 0.0}),
             "same kind",
-        ),  # fmt: skip
+        ),
         (lambda p: p["rear"].update(kin={"axle_table": "no_such_axle"}), "no_such_axle"),
         (lambda p: p["rear"]["kin"].update(travel=[0.1, 0.2]), "travel"),
         (lambda p: p["front"]["spring"].update(V_0=0.001), "V_0"),
