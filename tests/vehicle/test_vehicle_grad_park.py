@@ -42,8 +42,10 @@ def test_travel_out_of_range_names_the_corner():
         check_travel_range(DATA, t, s)
 
 
-T_LC, DT = 0.6, 1e-3
-LC = jax.jit(make_simulator(MODEL, t_end=T_LC, dt=DT, save_every=20))
+# lane change: 0.5 s at 2 ms (250 RK4 steps; the tire and suspension modes, ~1-15 Hz, are
+# resolved: the 2 ms run stays within 1e-4 of the 1 ms one in yaw rate and roll)
+T_LC, DT = 0.5, 2e-3
+LC = jax.jit(make_simulator(MODEL, t_end=T_LC, dt=DT, save_every=25))
 
 
 def _cost(theta, eq):
@@ -56,7 +58,7 @@ def _cost(theta, eq):
     )  # validation is skipped for traced values
     d = DATA.replace(front=fr)
     p = veh.vehicle_params(d)
-    t = np.linspace(0.0, T_LC, 13)
+    t = np.linspace(0.0, T_LC, 11)
     src = veh.input_table(MODEL, t, delta_sw=15 * 0.03 * np.sin(2 * np.pi * t / T_LC))
     tr = LC(p, eq["x0"], src)
     yr = tr.y[:, MODEL.output_layout.index("yaw_rate")]
@@ -64,20 +66,21 @@ def _cost(theta, eq):
     return jnp.mean(yr**2) + 100.0 * jnp.mean(roll**2)
 
 
-# reverse mode through 600 steps of the 37-state vehicle: its compilation alone ran for an hour on
-# the loaded machine without a result, so it is outside make test until it is measured and cut
-@pytest.mark.manual
+@pytest.mark.slow
 def test_grad_of_lane_change_cost_matches_finite_differences():
     eq = veh.static_equilibrium(MODEL, veh.vehicle_params(DATA), v=20.0)
     theta = jnp.array(
         [float(DATA.front.spring.F_R), float(DATA.front.damper.p1), float(DATA.front.tire.dF0y_N)]
     )
-    g = np.asarray(jax.grad(_cost)(theta, eq))
+    # reverse mode through the 250-step loop (jax.grad, as a user would call it)
+    g = np.asarray(jax.jit(jax.grad(_cost))(theta, eq))
     assert np.all(np.isfinite(g))
+    assert np.all(g != 0.0)  # every parameter moves the cost
     f = jax.jit(_cost)
     for i in range(3):
         h = 1e-4 * float(theta[i])
         e = jnp.zeros(3).at[i].set(h)
         fd = (float(f(theta + e, eq)) - float(f(theta - e, eq))) / (2 * h)
-        # central differences of a smooth cost: truncation ~h^2, round-off ~1e-16 J/h; 1e-4
-        assert abs(g[i] - fd) <= 1e-4 * abs(fd) + 1e-14, (i, g[i], fd)
+        # central differences of a smooth cost: truncation ~(h/theta)^2 = 1e-8 relative,
+        # round-off ~1e-16 |cost| / h; 1e-5 relative leaves room for both
+        assert abs(g[i] - fd) <= 1e-5 * abs(fd) + 1e-14, (i, g[i], fd)

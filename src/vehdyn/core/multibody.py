@@ -69,6 +69,7 @@ __all__ = [
     "ElementLoad",
     "RigidBody",
     "assemble",
+    "assemble_floating_base",
     "body",
     "body_from_velocities",
     "check_mass_matrix",
@@ -331,6 +332,99 @@ def assemble(bodies: Sequence[RigidBody]) -> tuple[Any, Any]:
     T = jnp.stack([b.torque for b in bodies]) - Th_a - jnp.cross(w, Th_w)
     Q = jnp.sum(Jv * F[:, :, None], axis=(0, 1)) + jnp.sum(Jw * T[:, :, None], axis=(0, 1))
     return M, Q
+
+
+def _cross(a: Any, b: Any) -> Any:
+    """``a x b`` over the last axis, written out (fuses with its neighbours, no kernel of its own)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return jnp.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def assemble_floating_base(
+    *,
+    base_mass: Any,
+    base_inertia: Any,
+    base_force: Any,
+    base_torque: Any,
+    base_a_rem: Any,
+    base_alpha_rem: Any,
+    base_omega: Any,
+    mass: Any,
+    inertia: Any,
+    position: Any,
+    D: Any,
+    W: Any,
+    force: Any,
+    torque: Any,
+    a_rem: Any,
+    alpha_rem: Any,
+    omega: Any,
+) -> tuple[Any, Any]:
+    """:func:`assemble` for a free base body carrying ``k`` bodies, by its block structure.
+
+    Generalised speeds ``z = [v_b (3), w_b (3), s' (n)]``: the base's velocity and angular
+    velocity (base axes) and ``n`` joint rates.  Carried body ``i`` moves with
+    ``v_i = v_b + w_b x p_i + D_i s' + ...`` and ``w_i = w_b + W_i s' + ...``, i.e. the partial
+    velocities of :func:`assemble` are ``J_v = [I, -[p_i]x, D_i]`` and ``J_w = [0, I, W_i]``
+    (base: ``[I, 0, 0]``, ``[0, I, 0]``).  Every quantity in base components (the frame rule of
+    the module docstring); the base's rotational quantities likewise.  The blocks of
+    Eq. (3.45)/(3.46)::
+
+        M_vv = (m_b + sum m_i) I          M_vw = -[sum m_i p_i]x        M_vs = sum m_i D_i
+        M_ww = Theta_b + sum m_i (|p_i|^2 I - p_i p_i^T) + Theta_i
+        M_ws = sum m_i p_i x D_i + Theta_i W_i
+        M_ss = sum m_i D_i^T D_i + W_i^T Theta_i W_i
+        Q_v = f_b + sum f_i,  Q_w = t_b + sum p_i x f_i + t_i,  Q_s = sum D_i^T f_i + W_i^T t_i
+
+    with ``f = F - m a^R`` and ``t = M - Theta alpha^R - omega x Theta omega``.  The same ``M``
+    and ``Q`` as :func:`assemble` of those bodies (the test suite compares them) at a fraction
+    of the work: the dense sum over ``(k, 3, n+6, n+6)`` products becomes ``3 x 3`` and
+    ``3 x n`` blocks.
+
+    Shapes: base ``mass`` (), ``inertia`` (3, 3), vectors (3,); carried ``mass`` (k,),
+    ``inertia`` (k, 3, 3), ``position`` (k, 3), ``D`` and ``W`` (k, 3, n), vectors (k, 3).
+    Returns ``M`` (n+6, n+6) and ``Q`` (n+6,).
+    """
+    m, Th, p = mass, inertia, position
+    mp = m[:, None] * p
+    c = jnp.sum(mp, axis=0)
+    eye = jnp.eye(3)
+    M_vv = (base_mass + jnp.sum(m)) * eye
+    zero = jnp.zeros_like(c[0])
+    M_vw = -jnp.stack(
+        [
+            jnp.stack([zero, -c[2], c[1]]),
+            jnp.stack([c[2], zero, -c[0]]),
+            jnp.stack([-c[1], c[0], zero]),
+        ]
+    )
+    pp = jnp.sum(p * p, axis=-1)
+    M_ww = base_inertia + jnp.sum(
+        m[:, None, None] * (pp[:, None, None] * eye - p[:, :, None] * p[:, None, :]) + Th, axis=0
+    )
+    ThW = jnp.sum(Th[:, :, :, None] * W[:, None, :, :], axis=2)  # (k, 3, n)
+    M_vs = jnp.sum(m[:, None, None] * D, axis=0)
+    pxD = _cross(jnp.broadcast_to(mp[:, None, :], D.swapaxes(1, 2).shape), D.swapaxes(1, 2))
+    M_ws = jnp.sum(pxD.swapaxes(1, 2) + ThW, axis=0)
+    M_ss = jnp.sum(
+        m[:, None, None] * jnp.sum(D[:, :, :, None] * D[:, :, None, :], axis=1)
+        + jnp.sum(W[:, :, :, None] * ThW[:, :, None, :], axis=1),
+        axis=0,
+    )
+    f = force - m[:, None] * a_rem
+    Th_w = jnp.sum(Th * omega[:, None, :], axis=-1)
+    Th_a = jnp.sum(Th * alpha_rem[:, None, :], axis=-1)
+    t = torque - Th_a - _cross(omega, Th_w)
+    Tb_w = jnp.sum(base_inertia * base_omega[None, :], axis=-1)
+    Tb_a = jnp.sum(base_inertia * base_alpha_rem[None, :], axis=-1)
+    f_b = base_force - base_mass * base_a_rem
+    t_b = base_torque - Tb_a - _cross(base_omega, Tb_w)
+    Q_v = f_b + jnp.sum(f, axis=0)
+    Q_w = t_b + jnp.sum(_cross(p, f) + t, axis=0)
+    Q_s = jnp.sum(D * f[:, :, None] + W * t[:, :, None], axis=(0, 1))
+    M = jnp.block([[M_vv, M_vw, M_vs], [M_vw.T, M_ww, M_ws], [M_vs.T, M_ws.T, M_ss]])
+    return M, jnp.concatenate([Q_v, Q_w, Q_s])
 
 
 def point_force(J_point: Any, force: Any, J_w: Any = None, torque: Any = None) -> Any:

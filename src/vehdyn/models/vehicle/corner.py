@@ -18,17 +18,21 @@ from __future__ import annotations
 
 from typing import Any, NamedTuple
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
 from vehdyn import tire
 from vehdyn.core.errors import ParameterError
+from vehdyn.models.vehicle.chassis import vee
 from vehdyn.models.vehicle.params import BrakeParams, StrutKinematics, VehicleData, per_corner
 
 __all__ = [
     "SIDE",
+    "AxleMotion",
     "CornerGeometry",
     "axle_geometry",
+    "axle_motion",
     "brake_torque",
     "design_positions",
     "design_toe",
@@ -112,6 +116,102 @@ def axle_geometry(kin: Any, s: Any, u: Any) -> CornerGeometry:
     raise ParameterError(
         f"axle kinematics of type {type(kin).__name__}: expected StrutKinematics or AxleTable"
     )
+
+
+class AxleMotion(NamedTuple):
+    """Geometry of an axle's two corners with its partial derivatives and rates.
+
+    Leading axis: the corners (left, right); ``j`` the axle's two travels.  Chassis axes.
+    """
+
+    geo: CornerGeometry
+    D: Any  # (2, 3, 2) dr_c/ds_j
+    W: Any  # (2, 3, 2) partial angular velocities vee(dR_c/ds_j R_c^T)
+    v_rel: Any  # (2, 3) dr_c/dt along (s', u')
+    w_rel: Any  # (2, 3) carrier angular velocity relative to the chassis
+    a_rel: Any  # (2, 3) d/dt|_z v_rel (second derivative along (s', u'))
+    al_rel: Any  # (2, 3) d/dt|_z w_rel: vee(d2R/dt2 R^T)
+    dspring: Any  # (2, 2) dl_spring_c/ds_j
+    ddamper: Any  # (2, 2)
+    darb: Any  # (2, 2)
+    spring_rate: Any  # (2,) dl_spring/dt
+    damper_rate: Any  # (2,)
+
+
+def _strut_motion(k: StrutKinematics, s: Any, u: Any, sd: Any, ud: Any) -> AxleMotion:
+    """Closed-form derivatives of :func:`_strut_axle` (linear in ``s``, a rotation about z in
+    ``u``): ``dr/ds = (0, k_y, 1)`` on its own corner, ``dR/ds = 0``, ``dR/du R^T =
+    steer_gain [e_z]x``; the second derivatives along the motion vanish (``r`` is linear and
+    ``d2R/dt2 R^T = (steer_gain u')^2 [e_z]x^2`` is symmetric, its ``vee`` zero)."""
+    geo = _strut_axle(k, s, u)
+    side = SIDE[:2]
+    z2 = jnp.zeros(2)
+    col = jnp.stack([z2, side * k.k_y, jnp.ones(2)], axis=-1)  # (2, 3)
+    eye2 = jnp.eye(2)
+    z23 = jnp.zeros((2, 3))
+    wz = k.steer_gain * ud
+    return AxleMotion(
+        geo=geo,
+        D=col[:, :, None] * eye2[:, None, :],
+        W=jnp.zeros((2, 3, 2)),
+        v_rel=col * sd[:, None],
+        w_rel=jnp.stack([z2, z2, jnp.broadcast_to(wz, (2,))], axis=-1),
+        a_rel=z23,
+        al_rel=z23,
+        dspring=-k.i_spring * eye2,
+        ddamper=-k.i_damper * eye2,
+        darb=eye2 / k.l_arb,
+        spring_rate=-k.i_spring * sd,
+        damper_rate=-k.i_damper * sd,
+    )
+
+
+def _jvp_motion(kin: Any, s: Any, u: Any, sd: Any, ud: Any) -> AxleMotion:
+    """Derivatives of any :func:`axle_geometry` by forward-mode AD over ``(s_l, s_r, u)``."""
+    q = jnp.concatenate([s, jnp.reshape(u, (1,))])
+    qd = jnp.concatenate([sd, jnp.reshape(ud, (1,))])
+
+    def g(qq: Any) -> Any:
+        geo = axle_geometry(kin, qq[:2], qq[2])
+        return geo._replace(in_range=jnp.zeros(2))  # a bool has no derivative
+
+    geo = axle_geometry(kin, s, u)
+    # one jvp per coordinate; every field gets a trailing axis of 3
+    cols = jax.vmap(lambda e: jax.jvp(g, (q,), (e,))[1])(jnp.eye(3))
+    jac = jax.tree_util.tree_map(lambda a: jnp.moveaxis(a, 0, -1), cols)
+    _, second = jax.jvp(lambda qq: jax.jvp(g, (qq,), (qd,))[1], (q,), (qd,))
+    Rt = jnp.swapaxes(geo.rot, -1, -2)
+    # vee(dR/dq_k R^T) for every coordinate k: (2, 3, 3)
+    dRRt = jnp.sum(jac.rot[:, :, :, None, :] * Rt[:, None, :, :, None], axis=2)
+    W = vee(jnp.moveaxis(dRRt, -1, 1)).swapaxes(1, 2)
+    rates = lambda f: jnp.sum(f * qd, axis=-1)  # noqa: E731
+    return AxleMotion(
+        geo=geo,
+        D=jac.r[..., :2],
+        W=W[..., :2],
+        v_rel=rates(jac.r),
+        w_rel=rates(W),
+        a_rel=second.r,  # rack acceleration neglected (u'' = 0 along the motion)
+        al_rel=vee(jnp.sum(second.rot[..., :, :, None] * Rt[..., None, :, :], axis=-2)),
+        dspring=jac.spring_length[..., :2],
+        ddamper=jac.damper_length[..., :2],
+        darb=jac.arb_angle[..., :2],
+        spring_rate=rates(jac.spring_length),
+        damper_rate=rates(jac.damper_length),
+    )
+
+
+def axle_motion(kin: Any, s: Any, u: Any, sd: Any, ud: Any) -> AxleMotion:
+    """Geometry of one axle's corners, its partial derivatives and its rates along ``(s', u')``.
+
+    The straight strut in closed form (:func:`_strut_motion`), any other kinematics (axle
+    tables) by forward-mode AD of :func:`axle_geometry` (:func:`_jvp_motion`).  ``s``, ``sd``
+    (2,) [m, m/s] travels and rates of the left and right corner, ``u``, ``ud`` rack travel and
+    rate [m, m/s] (0 for an unsteered axle).
+    """
+    if isinstance(kin, StrutKinematics):
+        return _strut_motion(kin, s, u, sd, ud)
+    return _jvp_motion(kin, s, u, sd, ud)
 
 
 def geometry(data: VehicleData, s: Any, u: Any) -> CornerGeometry:

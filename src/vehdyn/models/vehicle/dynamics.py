@@ -39,11 +39,13 @@ import jax
 import jax.numpy as jnp
 
 from vehdyn import tire
-from vehdyn.core.multibody import RigidBody, assemble, solve_spd
+from vehdyn.core.multibody import assemble_floating_base, solve_spd
 from vehdyn.models.vehicle.aero import aero_loads
-from vehdyn.models.vehicle.chassis import angle_rates, rotation, skew, vee
+from vehdyn.models.vehicle.chassis import angle_rates, rotation
 from vehdyn.models.vehicle.corner import (
     SIDE,
+    CornerGeometry,
+    axle_motion,
     brake_torque,
     design_positions,
     design_toe,
@@ -77,49 +79,42 @@ def _mm(A: Any, B: Any) -> Any:
     return jnp.sum(A[..., :, :, None] * B[..., None, :, :], axis=-2)
 
 
+def _block_diag(a: Any, b: Any) -> Any:
+    """Two axles' ``(2, ..., 2)`` blocks (corner first, travel last) as ``(4, ..., 4)``."""
+    za, zb = jnp.zeros_like(a), jnp.zeros_like(b)
+    return jnp.concatenate(
+        [jnp.concatenate([a, za], axis=-1), jnp.concatenate([zb, b], axis=-1)], axis=0
+    )
+
+
 def kinematics(data: Any, s: Any, u: Any, sd: Any, ud: Any) -> dict[str, Any]:
-    """Corner geometry, its partial derivatives and its second derivative along ``(s', u')``."""
-    q = jnp.concatenate([s, jnp.reshape(u, (1,))])
-    qd = jnp.concatenate([sd, jnp.reshape(ud, (1,))])
+    """Corner geometry, its partial derivatives and its second derivative along ``(s', u')``.
 
-    def g(qq: Any) -> Any:
-        geo = geometry(data, qq[:4], qq[4])
-        return geo._replace(in_range=jnp.zeros(4))  # a bool has no derivative
-
-    geo = geometry(data, s, u)
-    # partial derivatives along every coordinate (s_fl..s_rr, u): one jvp per basis vector,
-    # every field with a trailing axis of 5
-    cols = jax.vmap(lambda e: jax.jvp(g, (q,), (e,))[1])(jnp.eye(5))
-    jac = jax.tree_util.tree_map(lambda a: jnp.moveaxis(a, 0, -1), cols)
-
-    def first(qq: Any) -> Any:
-        return jax.jvp(g, (qq,), (qd,))[1]
-
-    _, second = jax.jvp(first, (q,), (qd,))
-    R = geo.rot
-    Rt = jnp.swapaxes(R, -1, -2)
-    dR = jac.rot  # (4, 3, 3, 5)
-    # vee(dR/dq_k R^T) for every coordinate k: (4, 3, 5)
-    W = vee(jnp.sum(dR[:, :, :, None, :] * Rt[:, None, :, :, None], axis=2).transpose(0, 3, 1, 2))
-    W = W.transpose(0, 2, 1)
-    v_rel = jnp.sum(jac.r * qd, axis=-1)
-    w_rel = jnp.sum(W * qd, axis=-1)
-    a_rel = second.r  # d/dt|_z of v_rel (rack acceleration neglected, see module doc)
-    al_rel = vee(_mm(second.rot, Rt))
-    rates = lambda f: jnp.sum(f * qd, axis=-1)  # noqa: E731
+    Per axle (:func:`~vehdyn.models.vehicle.corner.axle_motion`: closed form for the straight
+    strut, forward-mode AD for axle tables); an axle's travels do not move the other axle's
+    corners, so the partial derivatives are block diagonal.  The rear axle is unsteered.
+    """
+    zero = jnp.zeros_like(u)
+    f = axle_motion(data.front.kin, s[:2], u, sd[:2], ud)
+    r = axle_motion(data.rear.kin, s[2:], zero, sd[2:], zero)
+    geo = CornerGeometry(
+        *(jnp.concatenate([a, b], axis=0) for a, b in zip(f.geo, r.geo, strict=True))
+    )
+    cat = lambda name: jnp.concatenate([getattr(f, name), getattr(r, name)], axis=0)  # noqa: E731
+    bd = lambda name: _block_diag(getattr(f, name), getattr(r, name))  # noqa: E731
     return {
         "geo": geo,
-        "D": jac.r[..., :4],  # (4, 3, 4)
-        "W": W[..., :4],  # (4, 3, 4)
-        "v_rel": v_rel,
-        "w_rel": w_rel,
-        "a_rel": a_rel,
-        "al_rel": al_rel,
-        "dspring": jac.spring_length[..., :4],  # (4, 4)
-        "ddamper": jac.damper_length[..., :4],
-        "darb": jac.arb_angle[..., :4],
-        "spring_rate": rates(jac.spring_length),
-        "damper_rate": rates(jac.damper_length),
+        "D": bd("D"),  # (4, 3, 4)
+        "W": bd("W"),  # (4, 3, 4)
+        "v_rel": cat("v_rel"),
+        "w_rel": cat("w_rel"),
+        "a_rel": cat("a_rel"),
+        "al_rel": cat("al_rel"),
+        "dspring": bd("dspring"),  # (4, 4)
+        "ddamper": bd("ddamper"),
+        "darb": bd("darb"),
+        "spring_rate": cat("spring_rate"),
+        "damper_rate": cat("damper_rate"),
     }
 
 
@@ -207,30 +202,17 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         - jnp.sum(u.M_drive[:, None] * e_y, axis=0)
     )
 
-    # partial velocities
-    eye = jnp.eye(3)
-    zeros34 = jnp.zeros((3, 4))
-    Jv_c = jnp.concatenate([eye, jnp.zeros((3, 3)), zeros34], axis=1)
-    Jw_c = jnp.concatenate([jnp.zeros((3, 3)), eye, zeros34], axis=1)
-    Jv_u = jnp.concatenate([jnp.broadcast_to(eye, (4, 3, 3)), -skew(p_i), k["D"]], axis=2)
-    Jw_u = jnp.concatenate([jnp.zeros((4, 3, 3)), jnp.broadcast_to(eye, (4, 3, 3)), k["W"]], axis=2)
+    # Jourdain/Kane: chassis (base) and four carriers, velocities in chassis axes
     Th_u = per_corner(d.front.Theta_u, d.rear.Theta_u)
     Th_uc = _mm(R * Th_u[:, None, :], Rt)
     a_rem_u = _cross(w_b, k["v_rel"]) + k["a_rel"] + _cross(w_b, v_M)
     al_rem_u = k["al_rel"] + _cross(w_b, w_c)
-    bodies = [
-        RigidBody(
-            name="chassis", mass=ch.m, inertia=ch.Theta, J_v=Jv_c, J_w=Jw_c, force=F_c,
-            torque=T_c, a_rem=_cross(w_b, v_b), alpha_rem=jnp.zeros(3), omega=w_b,
-        )
-    ] + [
-        RigidBody(
-            name=f"unsprung_{c}", mass=m_u[i], inertia=Th_uc[i], J_v=Jv_u[i], J_w=Jw_u[i],
-            force=F_u[i], torque=T_u[i], a_rem=a_rem_u[i], alpha_rem=al_rem_u[i], omega=w_c[i],
-        )
-        for i, c in enumerate(("fl", "fr", "rl", "rr"))
-    ]  # fmt: skip
-    M, Q = assemble(bodies)
+    M, Q = assemble_floating_base(
+        base_mass=ch.m, base_inertia=jnp.asarray(ch.Theta), base_force=F_c, base_torque=T_c,
+        base_a_rem=_cross(w_b, v_b), base_alpha_rem=jnp.zeros(3), base_omega=w_b,
+        mass=m_u, inertia=Th_uc, position=p_i, D=k["D"], W=k["W"], force=F_u, torque=T_u,
+        a_rem=a_rem_u, alpha_rem=al_rem_u, omega=w_c,
+    )  # fmt: skip
 
     # suspension force elements (generalised forces on the travels)
     spring = per_corner(d.front.spring, d.rear.spring)
@@ -253,7 +235,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         + jnp.sum(F_damp[:, None] * k["ddamper"], axis=0)
         - jnp.sum(M_arb[:, None] * k["darb"], axis=0)
     )
-    Q = Q.at[6:].add(Q_s)
+    Q = jnp.concatenate([Q[:6], Q[6:] + Q_s])
     zdot = solve_spd(M, Q)
     v_b_dot, w_b_dot, s_dd = zdot[0:3], zdot[3:6], zdot[6:10]
 
