@@ -5,6 +5,14 @@ Provenance: generated once from main at commit 7c47883 (before the vehicle speed
 ``PYTHONPATH=src python tests/vehicle/make_golden.py``.  Do NOT regenerate it after changing the
 dynamics: ``test_vehicle_golden.py`` checks that later formulations reproduce it.
 
+Exception (branch ``presets``, merged with ``vspeed`` e099c59): the ``table`` case was
+regenerated once with the merged code, because the presets work corrected the statics of
+cambered/toed table corners (contact points off the wheel centres in ``static_wheel_loads``,
+wheel-centre height ``r0 cos(gamma) - dz``, spring preloads with the contact lever and the
+coupled travels of solid axles): the static equilibrium the run starts from moved by ~1e-6.
+The ``strut`` case is unchanged (those corrections vanish without toe and camber; it still
+matches the 7c47883 trajectory to 1e-9).
+
 Two scenarios of ``lfdm_sedan`` (RK4, 1 ms, saved every 20 ms):
 
 * ``strut``: the preset (vertical struts) from the static equilibrium at 20 m/s, a steering
