@@ -258,6 +258,7 @@ def load_vehicle_scenario(
                 f"nor a preset; presets: {', '.join(veh.vehicle_presets())}"
             )
         data = veh.load_vehicle(doc.vehicle)
+    model = veh.vehicle_model_for(data)  # the state layout of this vehicle (twin rear tires)
     p = veh.vehicle_params(
         data, road=_road(doc.road, source, allow_out_of_range=allow_out_of_range)
     )
