@@ -3,8 +3,9 @@
 Connections to the vehicle (:mod:`vehdyn.models.vehicle`, corner order ``fl, fr, rl, rr``)::
 
     ("vehicle.omega", "abs.omega"), ("vehicle.yaw_rate", "abs.yaw_rate"),
-    ("brakes.M_demand", "abs.M_demand"), ("esc.M_esc", "abs.M_demand"),
-    ("tcs.M_tcs", "abs.M_demand"),                  # summed: hydraulics + ESC + TCS requests
+    ("vehicle.beta", "abs.beta"), ("vehicle.steer", "abs.steer"),   # steer: when the vehicle has it
+    ("brakes.M_demand", "abs.M_demand"), ("tcs.M_tcs", "abs.M_demand"),   # summed
+    ("esc.M_esc", "abs.M_esc"),                     # ESC requests: the ABS holds the ESC's slip
     ("abs.M_brake", "vehicle.M_brake"), ("brakes.M_park", "vehicle.M_brake"),
     ("vehicle.omega", "tcs.omega"), ("vehicle.v_x", "tcs.v_x"), ("vehicle.yaw_rate", "tcs.yaw_rate"),
     ("vehicle.v_x", "esc.v_x"), ("vehicle.yaw_rate", "esc.yaw_rate"), ("vehicle.beta", "esc.beta"),
@@ -62,13 +63,19 @@ WHEEL_ABS = Block(
         "WheelAbsInput",
         _corner("omega", "rad/s", "wheel-speed sensors"),
         ("yaw_rate", "rad/s", "yaw-rate sensor"),
-        _corner("M_demand", "N m", "brake torque demand (hydraulics, ESC, TCS)"),
+        ("beta", "rad", "side-slip angle (estimate)"),
+        _corner("steer", "rad", "road-wheel steer angles"),
+        _corner("M_demand", "N m", "brake torque demand (hydraulics, TCS)"),
+        _corner("M_esc", "N m", "brake torque requests of the ESC"),
     ),
     outputs=WHEEL_ABS_OUT,
     params_type=wa.WheelAbsParams,
     rhs=lambda t, x, u, p: wa.wheel_abs_rhs(_d(x), _d(u), p),
     output_fn=lambda t, x, u, p: _pick(wa.wheel_abs_outputs(_d(x), _d(u), p), WHEEL_ABS_OUT),
-    feedthrough={"mode": ("omega", "yaw_rate"), "slip": ("omega", "yaw_rate")},
+    feedthrough={
+        "mode": ("omega", "yaw_rate", "beta", "steer", "M_demand", "M_esc"),
+        "slip": ("omega", "yaw_rate", "beta", "steer"),
+    },
     description="ABS per wheel (section 3.3.5) with select-low, dead time and per-wheel estimates",
 )
 
@@ -130,9 +137,12 @@ def chassis_connections(
     abs_: str | None = "abs",
     tcs: str | None = "tcs",
     esc: str | None = "esc",
+    steer: bool = False,
 ) -> list[tuple[str, str]]:
     """The connections of the module docstring for the blocks present (``None``: left out;
-    without ABS the hydraulics' demand goes to the vehicle directly)."""
+    without ABS the hydraulics' demand goes to the vehicle directly).  ``steer``: the vehicle
+    has the road-wheel angles ``steer`` (4,) for the ABS's wheel references (the full vehicle;
+    not the straight-line rig, whose ``abs.steer`` input then stays an input, zero)."""
     v = vehicle
     c: list[tuple[str, str]] = [(f"{brakes}.M_park", f"{v}.M_brake")]
     if driveline:
@@ -141,9 +151,12 @@ def chassis_connections(
         c += [
             (f"{v}.omega", f"{abs_}.omega"),
             (f"{v}.yaw_rate", f"{abs_}.yaw_rate"),
+            (f"{v}.beta", f"{abs_}.beta"),
             (f"{brakes}.M_demand", f"{abs_}.M_demand"),
             (f"{abs_}.M_brake", f"{v}.M_brake"),
         ]
+        if steer:
+            c.append((f"{v}.steer", f"{abs_}.steer"))
     else:
         c += [(f"{brakes}.M_demand", f"{v}.M_brake")]
     sink = f"{abs_}.M_demand" if abs_ else f"{v}.M_brake"
@@ -154,7 +167,8 @@ def chassis_connections(
             c.append((f"{tcs}.tq_red", f"{driveline}.tq_red"))
     if esc:
         c += [(f"{v}.v_x", f"{esc}.v_x"), (f"{v}.yaw_rate", f"{esc}.yaw_rate"),
-              (f"{v}.beta", f"{esc}.beta"), (f"{esc}.M_esc", sink)]  # fmt: skip
+              (f"{v}.beta", f"{esc}.beta"),
+              (f"{esc}.M_esc", f"{abs_}.M_esc" if abs_ else sink)]  # fmt: skip
         if driveline:
             c.append((f"{esc}.tq_red", f"{driveline}.tq_red"))
     return c

@@ -11,11 +11,16 @@ What changes against the idealised ECU of :mod:`vehdyn.control.abs`:
   ``t_dead / 2`` each (an Erlang-2 approximation of the dead time ``t_dead``; a fixed-step ODE has
   no delay line); the modulator's torque gradients ``rate_inc``, ``rate_pulse``, ``rate_dec`` are
   those of :class:`~vehdyn.control.abs.AbsParams`, per wheel;
-* **per-wheel reference speed**: the vehicle reference ``v_ref`` follows the fastest wheel
-  translated to the centre line, ``r_D omega_i + yaw_rate y_i`` (``y_i = +-track / 2``, left
-  positive), and falls at most with the deceleration estimate
-  (:func:`~vehdyn.control.abs.reference_speed_rate`); each wheel's reference is
-  ``v_ref - yaw_rate y_i`` (in a turn the inner wheels are slower);
+* **per-wheel reference speed**: each wheel's reference is the wheel-plane speed of a car at
+  ``v_ref`` with the yaw rate, the side-slip estimate ``beta`` and the road-wheel angles
+  ``steer`` (:func:`wheel_reference`; ``v_ref - yaw_rate y_i`` straight ahead, ``y_i =
+  +-track / 2`` left positive: in a turn the inner wheels are slower, and a wheel running at a
+  slip angle turns slower than its centre moves -- without that projection the ABS reads the
+  cornering of an ESC intervention as brake slip and releases the ESC's brake); the vehicle
+  reference ``v_ref`` follows the fastest wheel translated to the CG, ``r_D omega_i + v_ref -
+  v_ref,i``, and falls at most with the deceleration estimate
+  (:func:`~vehdyn.control.abs.reference_speed_rate`).  ``beta`` and ``steer`` are the
+  vehicle's outputs (ideal estimates, as the ESC's ``beta``);
 * **per-wheel friction estimate**: each wheel's road force from its spin equation
   (:func:`~vehdyn.control.abs.torque_balance_deceleration` applied to one wheel) divided by the
   mass share it carries (static share ``share_f`` plus the load transfer ``chi a_est / g`` of
@@ -29,9 +34,20 @@ What changes against the idealised ECU of :mod:`vehdyn.control.abs`:
   is not exact, so the reference may fall faster than it by ``a_margin`` and ``a_min`` (the
   idealised ECU of :mod:`vehdyn.control.abs` has none); without them a reference that got
   ahead of the car stays ahead and the ABS releases for good;
-* **select-low** on the rear axle (``select_low``): both rear wheels get the more releasing of
+* **select-low** on the rear axle (``select_low`` = 1; 0: individual control): both rear wheels get the more releasing of
   their two valve modes (the lower-friction wheel governs the axle: the rear side forces stay
   symmetric, the yaw moment of a mu-split stop comes from the front axle alone).
+
+* **ESC interventions** (the input ``M_esc``, added to the demand): a wheel whose demand is
+  mostly the ESC's is held at the ESC's slip target ``s_esc`` (released beyond it, held beyond
+  ``0.8 s_esc``) instead of the ABS thresholds, builds up at the first build-up rate and does
+  not adapt the friction estimate.  The ESC brakes the front outer wheel of an oversteering car
+  to take away its side force as well (a slip past the force peak is intended); with the ABS
+  thresholds (slip of the force peak, deceleration trigger) the modulator would undo the
+  ESC's request -- on the full vehicle that cost the sine with dwell at 270 deg;
+* **reset after braking**: a wheel whose demand is below ``M_off`` returns to the state before
+  its first cycle (cycle flag 0, friction estimate ``a_max``) with ``tau_reset``: a new brake
+  application (the driver's or the ESC's) starts with the first build-up rate.
 
 Below ``v_min`` no control occurs (the modulator follows the demand at the first-build-up rate);
 the friction estimates adapt only above ``2 v_min``.  States: ``M`` (4,) acting
@@ -51,7 +67,13 @@ import jax.numpy as jnp
 from vehdyn.control import abs as law
 from vehdyn.core.params import ParamsBase, param, parameters
 
-__all__ = ["WheelAbsParams", "wheel_abs_initial_state", "wheel_abs_outputs", "wheel_abs_rhs"]
+__all__ = [
+    "WheelAbsParams",
+    "wheel_abs_initial_state",
+    "wheel_abs_outputs",
+    "wheel_abs_rhs",
+    "wheel_reference",
+]
 
 
 @parameters
@@ -59,15 +81,25 @@ class WheelAbsParams(ParamsBase):
     """ABS on four wheels: the law's parameters and what the ECU knows of the car."""
 
     law: law.AbsParams = param("", "ABS law and modulator gradients (per wheel)")
-    select_low: bool = param("", "select-low on the rear axle", static=True)
+    select_low: float = param(
+        "-", "select-low on the rear axle: 1 on, 0 off (a value: one compiled run serves both)",
+        ge=0, le=1,
+    )  # fmt: skip
     t_dead: float = param("s", "valve dead time (two first-order stages of t_dead / 2)", gt=0)
     tau_d: float = param("s", "time constant of the wheel-speed differentiator", gt=0)
     m: float = param("kg", "vehicle mass", gt=0)
     Theta: float = param("kg m^2", "wheel spin inertia", gt=0)
     r_D: float = param("m", "dynamic rolling radius", gt=0)
     track: float = param("m", "track width (per-wheel reference speeds)", gt=0)
+    a1: float = param("m", "CG - front axle (per-wheel reference speeds)", ge=0)
+    a2: float = param("m", "CG - rear axle (per-wheel reference speeds)", ge=0)
     share_f: float = param("-", "static load share of one front wheel", gt=0, lt=0.5)
     chi: float = param("-", "load transfer per wheel and unit deceleration / g, h / (2 L)", ge=0)
+    M_off: float = param("N m", "demand below which a wheel counts as unbraked (reset)", ge=0)
+    s_esc: float = param("-", "brake slip limit on a wheel the ESC brakes", gt=0, lt=1)
+    tau_reset: float = param(
+        "s", "time constant of the reset of an unbraked wheel's cycle flag and estimate", gt=0
+    )
 
     @property
     def y(self) -> Any:
@@ -75,21 +107,43 @@ class WheelAbsParams(ParamsBase):
         b = 0.5 * self.track
         return jnp.stack([b, -b, b, -b])
 
+    @property
+    def x(self) -> Any:
+        """Longitudinal positions (4,) of the wheels from the CG [m], forward positive."""
+        return jnp.stack([self.a1, self.a1, -self.a2, -self.a2])
+
+
+def wheel_reference(v_ref: Any, yaw: Any, beta: Any, steer: Any, p: WheelAbsParams) -> Any:
+    """Per-wheel reference speeds (4,) [m/s]: the velocity of each wheel centre of a car at the
+    speed ``v_ref`` with the side-slip ``beta`` and the yaw rate ``yaw``, projected on the wheel
+    plane of the road-wheel angle ``steer`` (4,): ``(v cos beta - r y_i) cos delta_i + (v sin
+    beta + r x_i) sin delta_i`` (``v_ref - r y_i`` straight ahead)."""
+    vx = v_ref * jnp.cos(beta) - yaw * p.y
+    vy = v_ref * jnp.sin(beta) + yaw * p.x
+    d = jnp.asarray(steer)
+    return vx * jnp.cos(d) + vy * jnp.sin(d)
+
 
 def _signals(x: Mapping[str, Any], u: Mapping[str, Any], p: WheelAbsParams) -> dict[str, Any]:
     lw = p.law
     om = jnp.asarray(u["omega"])
     yaw = u["yaw_rate"]
     v_w = p.r_D * om
-    v_line = v_w + yaw * p.y  # wheel speeds translated to the centre line
-    v_ref_i = x["v_ref"] - yaw * p.y
+    v_ref_i = wheel_reference(x["v_ref"], yaw, u["beta"], u["steer"], p)
+    v_line = v_w + x["v_ref"] - v_ref_i  # wheel speeds translated to the CG
     a_w = p.r_D * (om - x["omega_f"]) / p.tau_d
     slip = law.reference_slip(v_w, v_ref_i)
     dv_ref = law.reference_speed_rate(x["v_ref"], v_line, x["a_est"], lw)
     mode = law.valve_mode(slip, a_w, v_ref_i, dv_ref, x["a_mu"], lw)
-    if p.select_low:
-        rear = jnp.minimum(mode[2], mode[3])
-        mode = jnp.stack([mode[0], mode[1], rear, rear])
+    rear = jnp.minimum(mode[2], mode[3])
+    low = jnp.stack([mode[0], mode[1], rear, rear])
+    mode = jnp.where(p.select_low > 0.5, low, mode)
+    # a wheel the ESC brakes (its request the larger part of the demand) is held at the ESC's
+    # slip target instead: released beyond s_esc, held beyond 0.8 s_esc, built up otherwise
+    M_esc = jnp.maximum(jnp.asarray(u["M_esc"]), 0.0)
+    esc = (M_esc > p.M_off) & (M_esc >= 0.5 * (jnp.maximum(u["M_demand"], 0.0) + M_esc))
+    esc_mode = jnp.where(slip < -p.s_esc, -1.0, jnp.where(slip < -0.8 * p.s_esc, 0.0, 1.0))
+    mode = jnp.where(esc, esc_mode, mode)
     # road force of each wheel from its spin equation (one-wheel torque balance) ...
     F = jax.vmap(lambda M, a: law.torque_balance_deceleration(M, a, p.Theta, p.r_D, 1.0))(
         x["M"], a_w
@@ -103,28 +157,38 @@ def _signals(x: Mapping[str, Any], u: Mapping[str, Any], p: WheelAbsParams) -> d
     # reference (past the force peak); once it spins up again its force is below the limit
     # (and only above 2 v_min: at walking speed the slips and the estimate are unreliable)
     adapt = x["v_ref"] > 2.0 * p.law.v_min
-    limit = jnp.where((a_w - dv_ref < 0.0) & adapt, mode, 0.0)
+    limit = jnp.where((a_w - dv_ref < 0.0) & adapt & ~esc, mode, 0.0)
     active = (x["v_ref"] > p.law.v_min) & p.law.enabled
     return {"mode": mode, "slip": slip, "dv_ref": dv_ref, "a_obs": a_obs, "a_obs_i": a_obs_i,
-            "limit": limit, "active": active}  # fmt: skip
+            "limit": limit, "active": active, "esc": esc,
+            "demand": jnp.maximum(u["M_demand"], 0.0) + M_esc}  # fmt: skip
 
 
 def wheel_abs_rhs(x: Mapping[str, Any], u: Mapping[str, Any], p: WheelAbsParams) -> dict[str, Any]:
     """State derivatives.  ``u``: ``omega`` (4,) [rad/s] wheel speeds, ``yaw_rate`` [rad/s],
-    ``M_demand`` (4,) [N m] brake torque demand (hydraulics + TCS + ESC requests)."""
+    ``beta`` [rad] side-slip estimate, ``steer`` (4,) [rad] road-wheel angles, ``M_demand`` (4,)
+    [N m] brake torque demand (hydraulics + TCS requests), ``M_esc`` (4,) [N m] the ESC's
+    requests."""
     lw = p.law
     s = _signals(x, u, p)
     k = 2.0 / p.t_dead
     mu_rate = jax.vmap(lambda a, ao, m: law.friction_estimate_rate(a, ao, m, lw))
+    # an unbraked wheel (demand below M_off: the driver, ESC and TCS ask nothing of it) returns
+    # to the state before its first cycle: flag 0, friction estimate at the dry-road value
+    off = s["demand"] < p.M_off
+    reset_c = jnp.where(off, -x["cycle"] / p.tau_reset, 0.0)
+    reset_mu = jnp.where(off, (lw.a_max - x["a_mu"]) / p.tau_reset, 0.0)
     return {
         # below v_min (no control) the modulator builds up at the first-build-up rate
-        "M": law.brake_torque_rate(x["valve2"], x["M"], jnp.maximum(u["M_demand"], 0.0),
-                                   jnp.where(s["active"], x["cycle"], 0.0), x["a_mu"], lw),
-        "cycle": law.cycle_rate(x["cycle"], x["valve2"], lw),
+        # (an ESC wheel builds up at the first build-up rate: the ESC asks for a torque step)
+        "M": law.brake_torque_rate(x["valve2"], x["M"], s["demand"],
+                                   jnp.where(s["active"] & ~s["esc"], x["cycle"], 0.0), x["a_mu"],
+                                   lw),
+        "cycle": law.cycle_rate(x["cycle"], x["valve2"], lw) + reset_c,
         "valve1": k * (s["mode"] - x["valve1"]),
         "valve2": k * (x["valve1"] - x["valve2"]),
         "omega_f": (jnp.asarray(u["omega"]) - x["omega_f"]) / p.tau_d,
-        "a_mu": mu_rate(x["a_mu"], s["a_obs_i"], s["limit"]),
+        "a_mu": jnp.where(off, reset_mu, mu_rate(x["a_mu"], s["a_obs_i"], s["limit"])),
         "v_ref": s["dv_ref"],
         "a_est": law.deceleration_estimate_rate(x["a_est"], s["a_obs"], lw),
     }  # fmt: skip

@@ -39,7 +39,7 @@ DRIVELINE_STATES = SignalLayout.of(
     "DrivelineState",
     ("omega_e", "rad/s", "engine speed"),
     ("q_idle", "rad", "integral of the idle controller's speed error"),
-    ("z_cl", "rad", "clutch contact deflection"),
+    ("z_cl", "rad", "clutch (or converter lock-up) contact deflection"),
     ("omega_c", "rad/s", "carrier speed (gearbox output after the final drive)"),
     ("gear", "-", "continuous gear state"),
     ("shift", "-", "shift-direction latch"),
@@ -60,8 +60,10 @@ DRIVELINE_OUTPUTS = SignalLayout.of(
     corner("M_drive", "N m", "drive torque on each wheel"),
     ("n_e", "rpm", "engine speed"),
     ("T_e", "N m", "engine torque"),
-    ("M_cl", "N m", "clutch torque"),
-    ("slip_cl", "rad/s", "clutch slip speed"),
+    ("M_cl", "N m", "coupling torque on the engine (clutch; converter pump + lock-up)"),
+    ("M_in", "N m", "gearbox input torque (clutch; converter turbine + lock-up)"),
+    ("slip_cl", "rad/s", "coupling slip speed, engine - gearbox input"),
+    ("nu", "-", "speed ratio gearbox input / engine"),
     ("T_s", "N m", "driveline torque at the carrier"),
     ("P_e", "W", "engine power"),
     ("P_wheels", "W", "power delivered to the wheels"),
@@ -93,9 +95,10 @@ DRIVELINE = Block(
         "T_e": ("throttle", "tq_red"),
         "P_e": ("throttle", "tq_red"),
         "M_cl": ("clutch",),
+        "M_in": ("clutch",),
         "P_loss": ("omega", "xi_cmd", "clutch"),
     },
-    description="engine, launch clutch, gearbox with shift schedule, differentials (issue 14)",
+    description="engine, launch clutch or torque converter, gearbox with shift schedule, differentials",
 )
 
 BRAKE_STATES = SignalLayout.of("BrakeState", ("p_mc", "Pa", "master-cylinder pressure"))

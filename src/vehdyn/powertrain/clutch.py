@@ -26,8 +26,9 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import ParamsBase, at, param, parameters
+from vehdyn.core.params import at, param, parameters
 from vehdyn.elements.friction import FrictionContact
+from vehdyn.powertrain.converter import Coupling
 
 __all__ = ["LAUNCH_MODES", "ClutchParams", "clutch_capacity", "smoothstep"]
 
@@ -35,7 +36,7 @@ LAUNCH_MODES = ("auto", "pedal")
 
 
 @parameters
-class ClutchParams(ParamsBase):
+class ClutchParams(Coupling):
     """Friction clutch: capacity, launch engagement and the stick-slip contact."""
 
     launch: str = param("", "'auto' (automated launch) or 'pedal' (driver only)", static=True)

@@ -16,16 +16,22 @@ States (named; ``z_lock`` per differential: front axle, rear axle, centre):
 Structure (positive torques drive forward; ``omega`` (4,) the wheel spin rates read from the
 vehicle, corners ``fl, fr, rl, rr``):
 
-* engine: ``J_e domega_e/dt = T_e - M_cl`` (:func:`~vehdyn.powertrain.engine.engine_torque`);
-* clutch: ``M_cl`` = stick-slip friction of the sliding speed ``omega_e - omega_in``,
-  ``omega_in = i(g) omega_c`` (:mod:`vehdyn.powertrain.clutch`);
-* gearbox and final drive: ``J_c(g) domega_c/dt = eta^s i(g) M_cl - T_s`` with the overall
+* engine: ``J_e domega_e/dt = T_e - M_cl`` (``M_cl`` the coupling's load on the engine) (:func:`~vehdyn.powertrain.engine.engine_torque`);
+* coupling (``coupling``), one or the other per vehicle: the friction clutch, ``M_cl`` =
+  stick-slip friction of the sliding speed ``omega_e - omega_in``, ``omega_in = i(g)
+  omega_c`` (:mod:`vehdyn.powertrain.clutch`), the gearbox input torque ``M_in = M_cl``; or the
+  torque converter (:mod:`vehdyn.powertrain.converter`): pump torque ``M_p`` on the engine,
+  turbine torque ``M_t = TR(nu) M_p`` on the gearbox input, plus its lock-up clutch (whose
+  contact deflection is the state ``z_cl``);
+* gearbox and final drive: ``J_c(g) domega_c/dt = eta^s i(g) M_in - T_s`` with the overall
   ratio ``i(g)``, the reduced inertia ``J_c(g)`` (:func:`~vehdyn.powertrain.gearbox.input_inertia`)
-  and the efficiency ``eta`` acting on the power flow (``s = tanh(M_cl omega_in / P_s)``: ``eta``
+  and the efficiency ``eta`` acting on the power flow (``s = tanh(M_in omega_in / P_s)``: ``eta``
   driving, ``1 / eta`` coasting; ``P_s`` = 100 W); the shift's torque interruption opens the
   clutch (:func:`~vehdyn.powertrain.gearbox.torque_factor` in the capacity) and cuts the engine
   torque with the same factor (the transmission control's torque intervention; at the end of the
-  shift the closing clutch slips and pulls the engine to the new input speed);
+  shift the closing clutch slips and pulls the engine to the new input speed); with the
+  converter the fluid path keeps transmitting, the lock-up opens and the engine torque is cut by
+  ``shift_cut (1 - phi)``;
 * driveline compliance: ``T_s = k theta + d dtheta/dt``, ``dtheta/dt = omega_c - sum_i w_i
   omega_i`` with the open-differential weights ``w = (xi/2, xi/2, (1-xi)/2, (1-xi)/2)`` (``xi``
   the front share: 1 FWD, 0 RWD, in between AWD, fixed or the input ``xi_cmd`` with
@@ -42,7 +48,7 @@ the clutch slip, the gearbox efficiency, the compliance damping and the locking 
 reported as an output, so that the balance can be checked (tests/powertrain).
 
 Left out: half-shaft compliance per wheel (one lumped compliance instead), gearbox drag torque,
-the torque converter variant's lock-up clutch schedule.
+a throttle-dependent lock-up schedule (the lock-up closes by turbine speed and gear).
 """
 
 from __future__ import annotations
@@ -55,6 +61,7 @@ import jax.numpy as jnp
 from vehdyn.core.errors import ParameterError
 from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.powertrain import clutch as cl
+from vehdyn.powertrain import converter as tc
 from vehdyn.powertrain import differential as df
 from vehdyn.powertrain import engine as en
 from vehdyn.powertrain import gearbox as gb
@@ -77,7 +84,9 @@ class DrivelineParams(ParamsBase):
     """Engine, clutch, gearbox, differentials and driveline compliance (module docstring)."""
 
     engine: en.EngineParams = param("", "engine")
-    clutch: cl.ClutchParams = param("", "friction clutch")
+    coupling: tc.Coupling = param(
+        "", "engine-gearbox coupling: friction clutch or torque converter (with lock-up)"
+    )
     gearbox: gb.GearboxParams = param("", "gearbox and final drive")
     split: str = param("", "'fixed' (xi) or 'controlled' (input xi_cmd) front share", static=True)
     xi: float = param("-", "front share of the drive torque (1 FWD, 0 RWD)", ge=0, le=1)
@@ -104,6 +113,30 @@ def _xi(u: Mapping[str, Any], p: DrivelineParams) -> Any:
     return jnp.clip(u["xi_cmd"], 0.0, 1.0) if p.split == "controlled" else p.xi
 
 
+def _coupling(
+    x: Mapping[str, Any], u: Mapping[str, Any], p: DrivelineParams, g: Any, omega_in: Any, phi: Any
+) -> dict[str, Any]:
+    """The engine-gearbox coupling: the engine-side load ``M_e``, the gearbox input torque
+    ``M_in``, the clutch (or lock-up) capacity and sliding speed, its power loss and the
+    factor on the engine's fuel (the shift's torque cut)."""
+    cp = p.coupling
+    v_cl = x["omega_e"] - omega_in
+    if isinstance(cp, tc.TorqueConverterParams):
+        M_p, M_t = tc.converter_torques(x["omega_e"], omega_in, cp)
+        cap = tc.lockup_capacity(omega_in, g, phi, cp)
+        M_lu = cp.contact.force(x["z_cl"], v_cl, cap)
+        return {
+            "M_e": M_p + M_lu, "M_in": M_t + M_lu, "cap": cap, "v_cl": v_cl,
+            "P_c": M_lu * v_cl + M_p * x["omega_e"] - M_t * omega_in,
+            "fuel": 1.0 - cp.shift_cut * (1.0 - phi), "contact": cp.contact,
+        }  # fmt: skip
+    cap = cl.clutch_capacity(x["omega_e"], omega_in, u["clutch"], phi, cp)
+    M_cl = cp.contact.force(x["z_cl"], v_cl, cap)
+    # the gearbox control cuts the fuel while the clutch is open for a shift (factor phi)
+    return {"M_e": M_cl, "M_in": M_cl, "cap": cap, "v_cl": v_cl, "P_c": M_cl * v_cl,
+            "fuel": phi, "contact": cp.contact}  # fmt: skip
+
+
 def _forces(x: Mapping[str, Any], u: Mapping[str, Any], p: DrivelineParams) -> dict[str, Any]:
     eng, gbx = p.engine, p.gearbox
     g = x["gear"]
@@ -111,15 +144,12 @@ def _forces(x: Mapping[str, Any], u: Mapping[str, Any], p: DrivelineParams) -> d
     omega_in = i * x["omega_c"]
     phi = gb.torque_factor(g, gbx)
     a_idle = en.idle_throttle(x["omega_e"], x["q_idle"], eng)
-    # the gearbox control cuts the fuel while the clutch is open for a shift (factor phi)
-    a = phi * en.effective_throttle(u["throttle"], a_idle, u["tq_red"])
+    c = _coupling(x, u, p, g, omega_in, phi)
+    a = c["fuel"] * en.effective_throttle(u["throttle"], a_idle, u["tq_red"])
     T_e = en.engine_torque(x["omega_e"], a, eng)
-    cap = cl.clutch_capacity(x["omega_e"], omega_in, u["clutch"], phi, p.clutch)
-    v_cl = x["omega_e"] - omega_in
-    M_cl = p.clutch.contact.force(x["z_cl"], v_cl, cap)
     eta = gb.efficiency(g, gbx)
-    s = jnp.tanh(M_cl * omega_in / P_S)
-    T_out = eta**s * i * M_cl  # at the carrier
+    s = jnp.tanh(c["M_in"] * omega_in / P_S)
+    T_out = eta**s * i * c["M_in"]  # at the carrier
     om = jnp.asarray(u["omega"])
     xi = _xi(u, p)
     w = wheel_weights(xi)
@@ -136,9 +166,11 @@ def _forces(x: Mapping[str, Any], u: Mapping[str, Any], p: DrivelineParams) -> d
     M_r = df.lock_torque(z[..., 1], dw[..., 1], T_R, 0.5, p.rear)
     M_drive = jnp.stack([T_F / 2 - M_f, T_F / 2 + M_f, T_R / 2 - M_r, T_R / 2 + M_r], axis=-1)
     return {
-        "g": g, "i": i, "omega_in": omega_in, "a": a, "T_e": T_e, "cap": cap, "v_cl": v_cl,
-        "M_cl": M_cl, "T_out": T_out, "dtheta": dtheta, "T_s": T_s, "T_F": T_F, "T_R": T_R,
-        "dw": dw, "M_lock": jnp.stack([M_f, M_r, M_c], axis=-1), "M_drive": M_drive, "phi": phi,
+        "g": g, "i": i, "omega_in": omega_in, "a": a, "T_e": T_e, "cap": c["cap"],
+        "v_cl": c["v_cl"], "M_cl": c["M_e"], "M_in": c["M_in"], "P_c": c["P_c"],
+        "contact": c["contact"], "T_out": T_out, "dtheta": dtheta, "T_s": T_s, "T_F": T_F,
+        "T_R": T_R, "dw": dw, "M_lock": jnp.stack([M_f, M_r, M_c], axis=-1), "M_drive": M_drive,
+        "phi": phi,
     }  # fmt: skip
 
 
@@ -162,7 +194,7 @@ def driveline_rhs(x: Mapping[str, Any], u: Mapping[str, Any], p: DrivelineParams
     return {
         "omega_e": (f["T_e"] - f["M_cl"]) / eng.J,
         "q_idle": en.idle_integral_rate(x["omega_e"], x["q_idle"], eng),
-        "z_cl": p.clutch.contact.rate(x["z_cl"], f["v_cl"], f["cap"]),
+        "z_cl": f["contact"].rate(x["z_cl"], f["v_cl"], f["cap"]),
         "omega_c": (f["T_out"] - f["T_s"]) / gb.input_inertia(x["gear"], gbx),
         "gear": dg,
         "shift": dq,
@@ -182,8 +214,10 @@ def driveline_outputs(
     f = _forces(x, u, p)
     om = jnp.asarray(u["omega"])
     P_e = f["T_e"] * x["omega_e"]
-    P_cl = f["M_cl"] * f["v_cl"]  # clutch: friction power (stick: elastic power of the contact)
-    P_gb = f["M_cl"] * f["omega_in"] - f["T_out"] * x["omega_c"]
+    # coupling: clutch friction power (stick: elastic power of the contact); converter: fluid
+    # loss M_p omega_p - M_t omega_t plus the lock-up clutch's friction power
+    P_cl = f["P_c"]
+    P_gb = f["M_in"] * f["omega_in"] - f["T_out"] * x["omega_c"]
     P_d = p.d * f["dtheta"] ** 2
     P_lock = jnp.sum(f["M_lock"] * f["dw"], axis=-1)
     return {
@@ -193,7 +227,9 @@ def driveline_outputs(
         "gear": x["gear"],
         "T_e": f["T_e"],
         "M_cl": f["M_cl"],
+        "M_in": f["M_in"],
         "slip_cl": f["v_cl"],
+        "nu": f["omega_in"] / jnp.maximum(x["omega_e"], 1.0),
         "T_s": f["T_s"],
         "P_e": P_e,
         "P_wheels": jnp.sum(f["M_drive"] * om, axis=-1),

@@ -27,7 +27,8 @@ params:
     a_idle_max: 0.3
     omega_cut: 691.15
     d_omega_cut: 20.944
-  clutch:
+  coupling:
+    type: ClutchParams
     launch: auto
     M_max: 700.0
     omega_l0: 104.72

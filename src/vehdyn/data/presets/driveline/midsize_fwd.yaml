@@ -24,7 +24,8 @@ params:
     a_idle_max: 0.3
     omega_cut: 712.094
     d_omega_cut: 20.944
-  clutch:
+  coupling:
+    type: ClutchParams
     launch: auto
     M_max: 400.0
     omega_l0: 94.2478

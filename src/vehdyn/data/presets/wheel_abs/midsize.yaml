@@ -1,5 +1,6 @@
 type: WheelAbsParams
 provenance: >
+  Reset after braking (demand below 10 N m) with 0.2 s; CG - axle distances for the wheel references; slip limit 0.25 on a wheel the ESC brakes (past the force peak, to take its side force too).
   The ABS law of abs/basic (tuned on the pitch-plane compact car, section 3.3.5) on four
   channels: gradients halved to per-wheel values (first build-up 25 kN m/s, pulsed 5 kN m/s at
   a_mu = 9.5 m/s^2, release 10 kN m/s), 'nu' unused (the hydraulics set the distribution);
@@ -31,12 +32,17 @@ params:
     tau_a: 0.01
     tau_c: 0.005
     tau_mu: 0.02
-  select_low: true
+  select_low: 1.0
   t_dead: 0.006
   tau_d: 0.005
   m: 1500.0
   Theta: 1.0
   r_D: 0.30
   track: 1.55
+  a1: 1.1
+  a2: 1.6
   share_f: 0.2963
   chi: 0.1
+  M_off: 10.0
+  s_esc: 0.25
+  tau_reset: 0.2
