@@ -309,7 +309,7 @@ def _load(
     raw = load_yaml(path)
     if not isinstance(raw, dict):
         raise ConfigError(f"{source}: expected a mapping at the top level")
-    if raw.get("model") == "vehicle":  # the full vehicle: equilibrium start, structured inputs
+    if raw.get("model") in ("vehicle", "vehicle_chassis"):  # the full vehicle: equilibrium start
         from vehdyn.io.vehicle_scenario import load_vehicle_scenario
 
         return load_vehicle_scenario(raw, path)
