@@ -66,7 +66,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
             "tcs": tcs_initial_state(),
         }
     )
-    names = CAR.inputs.names
+    names = CAR.inputs.flat_names
 
     def inputs(t: Any) -> Any:
         vals = {

@@ -56,6 +56,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="skip mu = 0.1 and the SWD series")
     ap.add_argument("--batch", action="store_true", help="time the SWD series as one batch")
+    ap.add_argument("--swd-step", type=int, default=1, help="every N-th amplitude of the series")
     args = ap.parse_args()
     from vehdyn.cache import enable_compilation_cache
 
@@ -126,6 +127,8 @@ def main() -> None:
     amps = sine_with_dwell_amplitudes(A)
     if args.quick:
         amps = [amps[0], amps[len(amps) // 2], amps[-1]]
+    elif args.swd_step > 1:
+        amps = sorted(set(amps[:: args.swd_step]) | {amps[-1]})
     print(f"A = {math.degrees(A):.1f} deg; {len(amps)} amplitudes up to {math.degrees(amps[-1]):.0f} deg")
     off = p0.esc.replace(k_M=0.0, k_red=0.0, k_beta=0.0)
     worst = {}

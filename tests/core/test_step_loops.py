@@ -105,9 +105,16 @@ def _vehicle() -> tuple:
     return veh.vehicle_params(veh.load_vehicle("lfdm_sedan")), None
 
 
+def _vehicle_chassis() -> tuple:
+    from vehdyn.control import chassis as ch
+
+    return ch.chassis_params("lfdm_sedan"), None
+
+
 EXAMPLES: dict[str, Callable[[], tuple]] = {
     "planar_single_track": _planar_single_track,
     "vehicle": _vehicle,
+    "vehicle_chassis": _vehicle_chassis,
     "pitch_plane_abs": _pitch_plane_abs,
     "single_track_lag": _single_track_lag,
     "single_track_linear": _single_track_linear,

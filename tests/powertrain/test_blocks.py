@@ -101,22 +101,22 @@ def test_composition_inputs_are_the_driver_signals():
     assert set(CAR.inputs.names) == {
         "driveline.throttle", "driveline.clutch", "driveline.gear_cmd", "driveline.xi_cmd",
         "brakes.F_pedal", "brakes.park",
+        # the rig has no road-wheel angles and no ESC: the ABS's inputs for them stay open (zero)
+        "abs.steer", "abs.M_esc",
     }  # fmt: skip
 
 
 def test_launch_and_stop_through_simulate():
     # full throttle for 6 s, then a 500 N panic stop: one run through the composition
     def inputs(t):
-        thr = jnp.where(t < 6.0, 1.0, 0.0)
-        F = 500.0 * jnp.clip((t - 6.0) / 0.1, 0.0, 1.0)
-        return jnp.stack([thr, 0.0, 0.0, 0.0, F, 0.0])
+        vals = {
+            "driveline.throttle": jnp.where(t < 6.0, 1.0, 0.0),
+            "brakes.F_pedal": 500.0 * jnp.clip((t - 6.0) / 0.1, 0.0, 1.0),
+        }
+        return jnp.stack([vals.get(n, 0.0 * t) for n in CAR.inputs.flat_names])
 
-    names = CAR.inputs.names
-    order = ["driveline.throttle", "driveline.clutch", "driveline.gear_cmd", "driveline.xi_cmd",
-             "brakes.F_pedal", "brakes.park"]  # fmt: skip
-    perm = jnp.array([order.index(n) for n in names])
-    res = vehdyn.simulate(CAR, _params(), _x0(0.0), lambda t: inputs(t)[perm], t_end=12.0,
-                          dt=1e-3, save_every=10)  # fmt: skip
+    res = vehdyn.simulate(CAR, _params(), _x0(0.0), inputs, t_end=12.0, dt=1e-3,
+                          save_every=10)  # fmt: skip
     v = np.asarray(res["vehicle.v_x"])
     t = np.asarray(res.t)
     assert res.success

@@ -62,7 +62,8 @@ def _braking_rhs(abs_params):
     def rhs(t, X):
         F_p = 500.0 * jnp.clip(t / 0.1, 0.0, 1.0)  # panic stop: 500 N within 0.1 s
         D = bk.wheel_torque_demand(X["p"], B)
-        u = {"omega": X["car"]["omega"], "yaw_rate": 0.0, "M_demand": D}
+        u = {"omega": X["car"]["omega"], "yaw_rate": 0.0, "beta": 0.0, "steer": jnp.zeros(4),
+             "M_demand": D, "M_esc": jnp.zeros(4)}  # fmt: skip
         oa = wheel_abs_outputs(X["abs"], u, abs_params)
         dc, oc = rig.car_rhs(X["car"], jnp.zeros(4), oa["M_brake"], X["mu"])
         d = {

@@ -59,7 +59,7 @@ def test_the_composition_is_registered_and_connected_by_name(p0):
     assert ch.chassis_model(esc=False).name == "vehicle_chassis_no_esc"
     assert ch.chassis_model() is MODEL
     # presets per sub-system, named like the car
-    assert float(p0.abs.m) == pytest.approx(1671.26 + 4 * 54.543)
+    assert float(p0.abs.m) == pytest.approx(1671.26 + 4 * 54.543, abs=0.01)  # preset: 1889.43
     assert float(p0.esc.L) == pytest.approx(2.776)
 
 

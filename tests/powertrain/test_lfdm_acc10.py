@@ -56,7 +56,7 @@ def run_acc10():
     x0 = RIG.join_states({"vehicle": sl.initial_state(p_car, 0.0),
                           "driveline": dl.driveline_initial_state(p_dl),
                           "brakes": {"p_mc": 0.0}})  # fmt: skip
-    names = RIG.inputs.names
+    names = RIG.inputs.flat_names
 
     def inputs(t):
         thr = jnp.interp(t, jnp.asarray(ACC10_T), jnp.asarray(ACC10_THROTTLE))

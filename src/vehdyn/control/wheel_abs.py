@@ -45,6 +45,9 @@ What changes against the idealised ECU of :mod:`vehdyn.control.abs`:
   to take away its side force as well (a slip past the force peak is intended); with the ABS
   thresholds (slip of the force peak, deceleration trigger) the modulator would undo the
   ESC's request -- on the full vehicle that cost the sine with dwell at 270 deg;
+* **yaw-moment build-up delay** (GMA, on the front axle): a front wheel whose torque is above
+  its partner's rises at most with ``rate_gma`` (on a mu-split road the high-friction wheel
+  follows the low one slowly, giving the driver time to counter-steer; not for ESC requests);
 * **reset after braking**: a wheel whose demand is below ``M_off`` returns to the state before
   its first cycle (cycle flag 0, friction estimate ``a_max``) with ``tau_reset``: a new brake
   application (the driver's or the ESC's) starts with the first build-up rate.
@@ -97,6 +100,9 @@ class WheelAbsParams(ParamsBase):
     chi: float = param("-", "load transfer per wheel and unit deceleration / g, h / (2 L)", ge=0)
     M_off: float = param("N m", "demand below which a wheel counts as unbraked (reset)", ge=0)
     s_esc: float = param("-", "brake slip limit on a wheel the ESC brakes", gt=0, lt=1)
+    rate_gma: float = param(
+        "N m/s", "yaw-moment build-up delay: largest rate of the front torque difference", gt=0
+    )
     tau_reset: float = param(
         "s", "time constant of the reset of an unbraked wheel's cycle flag and estimate", gt=0
     )
@@ -178,12 +184,18 @@ def wheel_abs_rhs(x: Mapping[str, Any], u: Mapping[str, Any], p: WheelAbsParams)
     off = s["demand"] < p.M_off
     reset_c = jnp.where(off, -x["cycle"] / p.tau_reset, 0.0)
     reset_mu = jnp.where(off, (lw.a_max - x["a_mu"]) / p.tau_reset, 0.0)
+    # yaw-moment build-up delay (GMA) on the front axle: the wheel braked harder than its
+    # partner rises at most with rate_gma (not where the ESC asks for the difference)
+    M = x["M"]
+    dM = law.brake_torque_rate(x["valve2"], M, s["demand"],
+                               jnp.where(s["active"] & ~s["esc"], x["cycle"], 0.0), x["a_mu"], lw)
+    ahead = (M - jnp.stack([M[1], M[0], M[3], M[2]]) > p.M_off) & s["active"] & ~s["esc"]
+    front = jnp.array([True, True, False, False])
+    dM = jnp.where(ahead & front, jnp.minimum(dM, p.rate_gma), dM)
     return {
         # below v_min (no control) the modulator builds up at the first-build-up rate
         # (an ESC wheel builds up at the first build-up rate: the ESC asks for a torque step)
-        "M": law.brake_torque_rate(x["valve2"], x["M"], s["demand"],
-                                   jnp.where(s["active"] & ~s["esc"], x["cycle"], 0.0), x["a_mu"],
-                                   lw),
+        "M": dM,
         "cycle": law.cycle_rate(x["cycle"], x["valve2"], lw) + reset_c,
         "valve1": k * (s["mode"] - x["valve1"]),
         "valve2": k * (x["valve1"] - x["valve2"]),

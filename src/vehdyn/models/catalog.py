@@ -65,6 +65,12 @@ CATALOG: dict[str, ModelInfo] = {
         37,
         "full 3-D vehicle (section 5.5): 6-DOF chassis, four corners, dynamic TMeasy",
     ),
+    "vehicle_chassis": ModelInfo(
+        "vehdyn.control.chassis",
+        80,
+        "full 3-D vehicle with engine, clutch/converter, automatic gearbox, differentials, "
+        "brake system, ABS, TCS, ESC",
+    ),
     "vehicle_trailer_kinematic": ModelInfo(
         "vehdyn.models.trailer",
         4,

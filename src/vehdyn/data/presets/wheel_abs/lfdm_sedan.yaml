@@ -1,6 +1,6 @@
 type: WheelAbsParams
 provenance: >
-  Reset after braking (demand below 10 N m) with 0.2 s; CG - axle distances for the wheel references; slip limit 0.25 on a wheel the ESC brakes (past the force peak, to take its side force too).
+  Reset after braking (demand below 10 N m) with 0.2 s; CG - axle distances for the wheel references; slip limit 0.25 on a wheel the ESC brakes (past the force peak, to take its side force too); yaw-moment build-up delay on the front axle: the torque difference rises at most 2 kN m/s (engineer's choice).
   The law and modulator of wheel_abs/midsize (abs/basic on four channels, 6 ms valve dead time,
   5 ms differentiator, select-low on the rear axle) with what the ECU knows of the LFDM Sedan
   (shared/reference/lfdm_sedan.md): mass 1889.43 kg (sprung 1671.26 + 4 x 54.543 unsprung),
@@ -41,4 +41,5 @@ params:
   chi: 0.157
   M_off: 10.0
   s_esc: 0.25
+  rate_gma: 2000.0
   tau_reset: 0.2

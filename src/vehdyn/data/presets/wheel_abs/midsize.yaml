@@ -1,6 +1,6 @@
 type: WheelAbsParams
 provenance: >
-  Reset after braking (demand below 10 N m) with 0.2 s; CG - axle distances for the wheel references; slip limit 0.25 on a wheel the ESC brakes (past the force peak, to take its side force too).
+  Reset after braking (demand below 10 N m) with 0.2 s; CG - axle distances for the wheel references; slip limit 0.25 on a wheel the ESC brakes (past the force peak, to take its side force too); yaw-moment build-up delay on the front axle: the torque difference rises at most 2 kN m/s (engineer's choice).
   The ABS law of abs/basic (tuned on the pitch-plane compact car, section 3.3.5) on four
   channels: gradients halved to per-wheel values (first build-up 25 kN m/s, pulsed 5 kN m/s at
   a_mu = 9.5 m/s^2, release 10 kN m/s), 'nu' unused (the hydraulics set the distribution);
@@ -45,4 +45,5 @@ params:
   chi: 0.1
   M_off: 10.0
   s_esc: 0.25
+  rate_gma: 2000.0
   tau_reset: 0.2
