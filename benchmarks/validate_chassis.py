@@ -89,7 +89,9 @@ def main() -> None:
 
     print("\n## mu-split 1.0 (left) / 0.2 (right) stops from 100 km/h, no steering correction")
     for sl in (0.0, 1.0):
-        p = p0.replace(vehicle=p0.vehicle.replace(road=road(1.0, 0.2)), abs=p0.abs.replace(select_low=sl))
+        p = p0.replace(
+            vehicle=p0.vehicle.replace(road=road(1.0, 0.2)), abs=p0.abs.replace(select_low=sl)
+        )
         x0 = ch.chassis_initial_state(model, p, v=V0)
         c = rig.run(p, x0, {"F_pedal": pedal}, t_end=3.0)
         r = c["vehicle.yaw_rate"]
@@ -105,7 +107,11 @@ def main() -> None:
 
     print("\n## acc10 (LFDM driver input): standing start, full throttle 1.5 .. 7.5 s")
     no_tcs = p0.tcs.replace(k_p=0.0, k_i=0.0, k_brake=0.0)
-    for name, tcs in (("lfdm_sedan", no_tcs), ("lfdm_sedan", p0.tcs), ("lfdm_sedan_converter", no_tcs)):
+    for name, tcs in (
+        ("lfdm_sedan", no_tcs),
+        ("lfdm_sedan", p0.tcs),
+        ("lfdm_sedan_converter", no_tcs),
+    ):
         from vehdyn.io.config import load_preset
         from vehdyn.powertrain import DrivelineParams
 
@@ -129,7 +135,9 @@ def main() -> None:
         amps = [amps[0], amps[len(amps) // 2], amps[-1]]
     elif args.swd_step > 1:
         amps = sorted(set(amps[:: args.swd_step]) | {amps[-1]})
-    print(f"A = {math.degrees(A):.1f} deg; {len(amps)} amplitudes up to {math.degrees(amps[-1]):.0f} deg")
+    print(
+        f"A = {math.degrees(A):.1f} deg; {len(amps)} amplitudes up to {math.degrees(amps[-1]):.0f} deg"
+    )
     off = p0.esc.replace(k_M=0.0, k_red=0.0, k_beta=0.0)
     worst = {}
     for label, pe in (("ESC on", p0.esc), ("ESC off", off)):
@@ -151,8 +159,10 @@ def main() -> None:
                 if not ok and first_fail is None:
                     first_fail = (math.degrees(a), d, m.yaw_rate_ratio_1_0, m.yaw_rate_ratio_1_75,
                                   m.lateral_displacement)  # fmt: skip
-        print(f"{label}: worst ratio 1.0 s {worst[label][0]:.3f}, 1.75 s {worst[label][1]:.3f}, "
-              f"least lateral displacement (>= 5 A) {worst[label][2]:.2f} m; first failure: {first_fail}")
+        print(
+            f"{label}: worst ratio 1.0 s {worst[label][0]:.3f}, 1.75 s {worst[label][1]:.3f}, "
+            f"least lateral displacement (>= 5 A) {worst[label][2]:.2f} m; first failure: {first_fail}"
+        )
 
     if args.batch:
         import jax
@@ -176,8 +186,10 @@ def main() -> None:
         jax.block_until_ready(batch(p0, x0, src).x)
         t_w = time.perf_counter()
         jax.block_until_ready(batch(p0, x0, src).x)
-        print(f"SWD series as one batch: {n} runs x 4.7 s, compile+run {t_w - t_c:.1f} s, warm "
-              f"{time.perf_counter() - t_w:.1f} s")
+        print(
+            f"SWD series as one batch: {n} runs x 4.7 s, compile+run {t_w - t_c:.1f} s, warm "
+            f"{time.perf_counter() - t_w:.1f} s"
+        )
 
 
 if __name__ == "__main__":

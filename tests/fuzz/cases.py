@@ -99,10 +99,10 @@ def _sources() -> dict[str, Any]:
     scen = {p.stem: _yaml(p) for p in sorted(_data("scenarios").glob("*.yaml"))}
     # KNOWN GAP (issue 19, open): the full-vehicle scenario format (io/vehicle_scenario.py) does
     # not check input values against plausible ranges yet (a 1e300 steering angle runs), so its
-    # files are left out of the fuzz until it does
-    scen = {
-        k: v for k, v in scen.items() if not (isinstance(v, dict) and v.get("model") == "vehicle")
-    }
+    # files are left out of the fuzz until it does (also those of the vehicle with its chassis
+    # systems, model: vehicle_chassis, the same format)
+    full = ("vehicle", "vehicle_chassis")
+    scen = {k: v for k, v in scen.items() if not (isinstance(v, dict) and v.get("model") in full)}
     presets = {
         f"{d.name}/{p.stem}": (d.name, _yaml(p))
         for d in sorted(_data("presets").iterdir())

@@ -96,7 +96,8 @@ def test_mu_split_select_low_lowers_the_yaw(mu_split):
     r0, r1 = (np.asarray(mu_split[k]["vehicle.yaw_rate"]) for k in (0.0, 1.0))
     t = mu_split[0.0]["t"]
     first = t < 1.0 + T_BRAKE  # the first second of the stop, before either car spins
-    assert r0[first].max() > 0.0 and r1[first].max() > 0.0
+    assert r0[first].max() > 0.0
+    assert r1[first].max() > 0.0
     # select-low takes the rear axle's yaw moment away: less yaw rate in the first second
     # (measured: 0.69 against 1.21 rad/s 1 s after the onset, docs/powertrain.md)
     assert r1[first].max() < 0.8 * r0[first].max()
@@ -152,9 +153,11 @@ def test_sine_with_dwell_270_deg_passes_with_esc(swd_270):
     m = swd_270["on"]
     # FMVSS 126 S5.2: yaw-rate ratios <= 35 % at 1.0 s and <= 20 % at 1.75 s after the
     # completion of steer, lateral displacement >= 1.83 m 1.07 s after its beginning
-    assert m.yaw_rate_ratio_1_0 <= 0.35 and m.yaw_rate_ratio_1_75 <= 0.20
+    assert m.yaw_rate_ratio_1_0 <= 0.35
+    assert m.yaw_rate_ratio_1_75 <= 0.20
     assert m.lateral_displacement >= 1.83
-    assert m.stable and m.responsive
+    assert m.stable
+    assert m.responsive
 
 
 def test_sine_with_dwell_270_deg_fails_without_esc(swd_270):
@@ -176,8 +179,32 @@ def test_acc10_straight_acceleration_end_to_end(rig, p0):
     # (measured 7.32 s, docs/powertrain.md), shifting up in order through the gears
     assert m["t_100_after_tip_in"] < 8.0
     gears = [g for g, _ in m["upshifts"]]
-    assert gears == list(range(1, len(gears) + 1)) and len(gears) >= 3
+    assert gears == list(range(1, len(gears) + 1))
+    assert len(gears) >= 3
     times = [t for _, t in m["upshifts"]]
     assert np.all(np.diff(times) > 0.5)  # no hunting: at least 0.5 s per gear
     # the distance is the integral of the speed (one saved sample every 10 ms)
     assert m["distance"] == pytest.approx(np.trapezoid(c["vehicle.v_x"], c["t"]), rel=2e-3)
+
+
+def test_scenario_files_of_the_chassis_vehicle(tmp_path):
+    from vehdyn import ConfigError
+    from vehdyn.io.scenario import load_scenario
+
+    sc = load_scenario("vehicle_chassis_acc10")
+    assert sc.model is MODEL
+    assert np.shape(sc.x0) == (MODEL.n_states,)
+    assert set(sc.inputs) == set(MODEL.inputs.names)
+    from vehdyn.io.catalog import scenarios_root
+
+    text = (scenarios_root() / "vehicle_chassis_acc10.yaml").read_text()
+    for old, new, needle in (
+        ("driveline: lfdm_sedan,", "driveline: no_such_preset,", "no_such_preset"),
+        ("brakes: lfdm_sedan,", "brake: lfdm_sedan,", "unknown sub-system 'brake'"),
+        ("model: vehicle_chassis", "model: vehicle", "need model: vehicle_chassis"),
+    ):
+        f = tmp_path / "s.yaml"
+        f.write_text(text.replace(old, new))
+        with pytest.raises(ConfigError, match=needle) as exc:
+            load_scenario(str(f))
+        assert "\n" not in str(exc.value)

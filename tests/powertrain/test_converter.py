@@ -71,7 +71,8 @@ def test_reverse_flow_drives_the_engine():
     K_r = np.interp(nu_r, TC.nu_r, TC.K_r)
     c = np.interp(nu_r, [*np.asarray(TC.nu_r), 1.0], [*(1.0 / np.asarray(TC.K_r) ** 2), 0.0])
     assert float(M_p) == pytest.approx(-c * wt**2, rel=1e-12)
-    assert float(M_p) < 0.0 and float(M_t) == float(M_p)
+    assert float(M_p) < 0.0
+    assert float(M_t) == float(M_p)
     assert K_r > 0
 
 
@@ -80,7 +81,7 @@ def test_stall_point_on_the_dynamometer():
     # engine settles where the full-load torque meets the pump parabola (omega / K(0))^2
     w_stall = tc.stall_speed(TC, lambda w: en.engine_torque(w, 1.0, CONV.engine))
     x0 = _x0(CONV, gear=1.0)
-    ts, xs, ys = _dyno(CONV, 0.0, lambda t: 1.0, 1.0, x0, t_end=2.0)
+    _, xs, ys = _dyno(CONV, 0.0, lambda t: 1.0, 1.0, x0, t_end=2.0)
     # the engine's time constant J / (dM_p/dw - dT/dw) ~ 0.05 s: settled to round-off in 2 s;
     # the carrier twists the compliance to the stall torque and stands (turbine speed ~0)
     assert float(xs["omega_e"][-1]) == pytest.approx(w_stall, rel=1e-6)
@@ -96,7 +97,7 @@ def test_lockup_closes_in_top_gears_and_opens_in_a_shift():
     g = 4.0
     w_in = om * float(gb.ratio(g, CONV.gearbox))
     x0 = _x0(CONV, omega_e=w_in * 1.05, gear=g, omega_c=om)
-    ts, xs, ys = _dyno(CONV, om, lambda t: 0.3, g, x0, t_end=1.5)
+    _, _, ys = _dyno(CONV, om, lambda t: 0.3, g, x0, t_end=1.5)
     assert abs(float(ys["slip_cl"][-1])) < 0.01  # locked: the engine turns with the turbine
     assert float(tc.lockup_capacity(w_in, g, 1.0, TC)) == pytest.approx(600.0)
     assert float(tc.lockup_capacity(w_in, 2.0, 1.0, TC)) == 0.0  # not in 2nd gear
@@ -141,7 +142,8 @@ def test_one_coupling_or_the_other_and_bad_converter_data():
         with pytest.raises((ParameterError, ConfigError)) as exc:
             params_from_mapping(DrivelineParams, bad)
         msg = str(exc.value)
-        assert "\n" not in msg and f"coupling.{field}" in msg, msg
+        assert "\n" not in msg
+        assert f"coupling.{field}" in msg, msg
     bad = {**raw, "coupling": {k: v for k, v in raw["coupling"].items() if k != "type"}}
     with pytest.raises(ConfigError, match="ClutchParams"):
         params_from_mapping(DrivelineParams, bad)

@@ -187,8 +187,14 @@ def wheel_abs_rhs(x: Mapping[str, Any], u: Mapping[str, Any], p: WheelAbsParams)
     # yaw-moment build-up delay (GMA) on the front axle: the wheel braked harder than its
     # partner rises at most with rate_gma (not where the ESC asks for the difference)
     M = x["M"]
-    dM = law.brake_torque_rate(x["valve2"], M, s["demand"],
-                               jnp.where(s["active"] & ~s["esc"], x["cycle"], 0.0), x["a_mu"], lw)
+    dM = law.brake_torque_rate(
+        x["valve2"],
+        M,
+        s["demand"],
+        jnp.where(s["active"] & ~s["esc"], x["cycle"], 0.0),
+        x["a_mu"],
+        lw,
+    )
     ahead = (M - jnp.stack([M[1], M[0], M[3], M[2]]) > p.M_off) & s["active"] & ~s["esc"]
     front = jnp.array([True, True, False, False])
     dM = jnp.where(ahead & front, jnp.minimum(dM, p.rate_gma), dM)

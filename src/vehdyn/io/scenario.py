@@ -115,7 +115,7 @@ class Scenario:
     description: str
     model: Model
     params: Any
-    x0: dict[str, float]
+    x0: Any  # a mapping of state names (or, for a composition, its state vector)
     inputs: dict[str, float | InputSource]
     t_end: float
     dt: float

@@ -78,7 +78,9 @@ class ChassisRig:
             t0 = k * self.t_chunk
             tr = self._run(p, x, self._table(t0, inputs))
             if int(tr.fail_step) >= 0:
-                raise SimulationError(f"ChassisRig.run: chunk {k} failed at step {int(tr.fail_step)}")
+                raise SimulationError(
+                    f"ChassisRig.run: chunk {k} failed at step {int(tr.fail_step)}"
+                )
             t = np.asarray(tr.t) + t0
             y = np.asarray(tr.y)
             keep = slice(1, None) if k else slice(None)  # the chunk's first sample repeats
@@ -100,7 +102,9 @@ class ChassisRig:
         return out
 
 
-def stopping_distance(ch: Mapping[str, np.ndarray], t_brake: float, *, v_stop: float = 0.1) -> float:
+def stopping_distance(
+    ch: Mapping[str, np.ndarray], t_brake: float, *, v_stop: float = 0.1
+) -> float:
     """Distance [m] from the brake onset ``t_brake`` [s] until the speed falls below ``v_stop``
     [m/s] (straight braking: the CG's earth-x travel); ``nan`` if the car did not stop."""
     t, x, v = ch["t"], ch["vehicle.x"], ch["vehicle.v"]

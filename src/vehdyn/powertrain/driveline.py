@@ -53,6 +53,7 @@ a throttle-dependent lock-up schedule (the lock-up closes by turbine speed and g
 
 from __future__ import annotations
 
+import typing
 from collections.abc import Mapping
 from typing import Any
 
@@ -130,11 +131,12 @@ def _coupling(
             "P_c": M_lu * v_cl + M_p * x["omega_e"] - M_t * omega_in,
             "fuel": 1.0 - cp.shift_cut * (1.0 - phi), "contact": cp.contact,
         }  # fmt: skip
-    cap = cl.clutch_capacity(x["omega_e"], omega_in, u["clutch"], phi, cp)
-    M_cl = cp.contact.force(x["z_cl"], v_cl, cap)
+    clutch = typing.cast(cl.ClutchParams, cp)  # the two Coupling kinds
+    cap = cl.clutch_capacity(x["omega_e"], omega_in, u["clutch"], phi, clutch)
+    M_cl = clutch.contact.force(x["z_cl"], v_cl, cap)
     # the gearbox control cuts the fuel while the clutch is open for a shift (factor phi)
     return {"M_e": M_cl, "M_in": M_cl, "cap": cap, "v_cl": v_cl, "P_c": M_cl * v_cl,
-            "fuel": phi, "contact": cp.contact}  # fmt: skip
+            "fuel": phi, "contact": clutch.contact}  # fmt: skip
 
 
 def _forces(x: Mapping[str, Any], u: Mapping[str, Any], p: DrivelineParams) -> dict[str, Any]:
