@@ -7,5 +7,5 @@ road: {type: FlatRoad, mu: 0.5}
 initial: {v: 27.7778}
 inputs:
   F_pedal: {table: {t: [0, 0.1, 0.2, 10], values: [0, 0, 500, 500]}}
-simulation: {t_end: 7.0, dt: 0.001, method: rk4, save_every: 10}
+simulation: {t_end: 8.0, dt: 0.001, method: rk4, save_every: 10}
 plot: [vehicle.v_x, "vehicle.omega[fl]", "vehicle.omega[rl]", "abs.M_brake[fl]", vehicle.x]
