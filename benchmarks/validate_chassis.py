@@ -33,7 +33,6 @@ from vehdyn.road.base import FlatRoad
 G = 9.81
 V0 = 100.0 / 3.6
 T_BRAKE = 0.1
-STEER_RATIO = 15.0
 
 
 def road(mu_left: float, mu_right: float) -> MuSplit:
@@ -57,13 +56,16 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="skip mu = 0.1 and the SWD series")
     ap.add_argument("--batch", action="store_true", help="time the SWD series as one batch")
     ap.add_argument("--swd-step", type=int, default=1, help="every N-th amplitude of the series")
+    ap.add_argument("--car", default="lfdm_sedan", help="vehicle preset (and sub-system presets)")
+    ap.add_argument("--only-swd", action="store_true", help="the sine with dwell only")
     args = ap.parse_args()
     from vehdyn.cache import enable_compilation_cache
 
     enable_compilation_cache()
     model = ch.chassis_model()
     rig = cr.ChassisRig(model)
-    p0 = ch.chassis_params("lfdm_sedan", road=road(1.0, 1.0))
+    p0 = ch.chassis_params(args.car, road=road(1.0, 1.0))
+    steer_ratio = float(p0.esc.i_s)
     r_D = float(p0.abs.r_D)
     v_cut = float(p0.abs.law.v_min)
 
@@ -73,7 +75,7 @@ def main() -> None:
     print(f"compile + first chunk: {time.perf_counter() - t0:.1f} s")
 
     print("\n## Straight ABS stops from 100 km/h (500 N pedal in 0.1 s from t = 0.1 s)")
-    for mu in (1.0, 0.5) + (() if args.quick else (0.1,)):
+    for mu in () if args.only_swd else (1.0, 0.5) + (() if args.quick else (0.1,)):
         p = p0.replace(vehicle=p0.vehicle.replace(road=road(mu, mu)))
         x0 = ch.chassis_initial_state(model, p, v=V0)
         t_w = time.perf_counter()
@@ -88,7 +90,7 @@ def main() -> None:
               f"(RTF {c['t'][-1] / wall:.1f})")  # fmt: skip
 
     print("\n## mu-split 1.0 (left) / 0.2 (right) stops from 100 km/h, no steering correction")
-    for sl in (0.0, 1.0):
+    for sl in () if args.only_swd else (0.0, 1.0):
         p = p0.replace(
             vehicle=p0.vehicle.replace(road=road(1.0, 0.2)), abs=p0.abs.replace(select_low=sl)
         )
@@ -97,7 +99,7 @@ def main() -> None:
         r = c["vehicle.yaw_rate"]
         k = int(np.argmax(np.abs(r)))
         v = c["vehicle.v"][k]
-        corr = STEER_RATIO * float(p0.esc.L) * r[k] / max(v, 1.0)
+        corr = steer_ratio * float(p0.esc.L) * r[k] / max(v, 1.0)
         i1 = int(np.searchsorted(c["t"], 1.0 + T_BRAKE))
         print(f"select_low = {sl:.0f}: peak yaw rate {r[k]:+.3f} rad/s at {c['t'][k]:.2f} s "
               f"(v = {v:.1f} m/s), yaw rate 1 s after the onset {r[i1]:+.3f} rad/s, yaw angle at "
@@ -129,7 +131,7 @@ def main() -> None:
 
     print("\n## Sine with dwell, 80 km/h, coasting; A from the linear estimate at 0.3 g")
     v = 80.0 / 3.6
-    A = STEER_RATIO * (float(p0.esc.L) / v**2 + float(p0.esc.EG)) * 0.3 * 9.80665
+    A = steer_ratio * (float(p0.esc.L) / v**2 + float(p0.esc.EG)) * 0.3 * 9.80665
     amps = sine_with_dwell_amplitudes(A)
     if args.quick:
         amps = [amps[0], amps[len(amps) // 2], amps[-1]]
