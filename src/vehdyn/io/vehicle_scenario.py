@@ -14,6 +14,20 @@ Format (YAML, SI units)::
     simulation: {t_end: 5.0, dt: 0.001, method: rk4, save_every: 10}
     plot: [v_x, yaw_rate, a_y]
 
+With ``model: vehicle_chassis`` the vehicle carries its powertrain, brake system, ABS, TCS and
+ESC (:func:`vehdyn.control.chassis.chassis_model`); the key ``chassis`` names a preset per
+sub-system (default: the presets named like the vehicle preset), ``initial`` may give the
+``gear``, and the inputs are the driver's (``throttle``, ``F_pedal``, ``delta_sw``, ``park``,
+``clutch``, ``gear_cmd``, ``xi_cmd``, ``wind``)::
+
+    model: vehicle_chassis
+    vehicle: lfdm_sedan
+    chassis: {driveline: lfdm_sedan_converter}   # brakes, abs, tcs, esc: lfdm_sedan
+    road: {type: FlatRoad, mu: 1.0}
+    initial: {v: 0.0}
+    inputs:
+      throttle: {table: {t: [0, 1, 1.5, 7.5, 8.5, 10], values: [0, 0, 1, 1, 0, 0]}}
+
 Missing inputs are zero.  Checked before anything is computed, each failure one line naming the
 key: types (numbers are numbers, no NaN/inf), the input names and shapes, plausible ranges
 (:data:`PLAUSIBLE_INPUTS` for the inputs, the units' ranges of docs/conventions.md for the initial
@@ -49,6 +63,14 @@ PLAUSIBLE_INPUTS: dict[str, tuple[float, float]] = {
     "M_brake": (0.0, 2e4),
     "wind": (-100.0, 100.0),
     "F_attach": (-1e6, 1e6),
+    # the driver's inputs of model: vehicle_chassis (pedal travels and switches are fractions;
+    # a brake pedal force of up to 3 kN, twice what a strong driver can press; up to 12 gears)
+    "throttle": (0.0, 1.0),
+    "F_pedal": (0.0, 3000.0),
+    "park": (0.0, 1.0),
+    "clutch": (0.0, 1.0),
+    "gear_cmd": (0.0, 12.0),
+    "xi_cmd": (0.0, 1.0),
 }
 
 _Finite = typing.Annotated[float, pydantic.Field(allow_inf_nan=False)]
@@ -71,6 +93,7 @@ class _Spec(_Strict):
 
 class _Initial(_Strict):
     v: _Finite = pydantic.Field(ge=0)
+    gear: int | None = pydantic.Field(default=None, ge=1)
     x: _Finite = 0.0
     y: _Finite = 0.0
     psi: _Finite = 0.0
@@ -88,6 +111,7 @@ class _File(_Strict):
     model: str
     vehicle: str
     road: dict[str, Any]
+    chassis: dict[str, str] | None = None
     initial: _Initial
     hold: dict[str, _Value] = pydantic.Field(default_factory=dict)
     inputs: dict[str, _Value | _Spec] = pydantic.Field(default_factory=dict)
@@ -211,7 +235,6 @@ def load_vehicle_scenario(
     """A :class:`vehdyn.io.scenario.Scenario` from a vehicle scenario mapping (module docstring)."""
     from vehdyn.core.params import PLAUSIBLE_BY_UNIT
     from vehdyn.io.catalog import MAX_STEPS
-    from vehdyn.io.config import check_preset_name
     from vehdyn.io.paths import printable
     from vehdyn.io.scenario import MAX_RESULT_BYTES, Scenario, _check_size, _pydantic_message
     from vehdyn.models import vehicle as veh
@@ -221,43 +244,34 @@ def load_vehicle_scenario(
         doc = _File.model_validate(raw)
     except pydantic.ValidationError as err:
         raise ConfigError(_pydantic_message(err, source, _ALLOWED)) from None
-    model = veh.MODEL
     if not allow_out_of_range:
         ini = doc.initial
         for key, unit in (("v", "m/s"), ("x", "m"), ("y", "m"), ("psi", "rad")):
             _check_range(source, f"initial.{key}", getattr(ini, key), PLAUSIBLE_BY_UNIT[unit], unit)
+    limits = {
+        "max_steps": MAX_STEPS if max_steps is None else max_steps,
+        "max_result_bytes": MAX_RESULT_BYTES if max_result_bytes is None else max_result_bytes,
+    }
+    if doc.model == "vehicle_chassis":
+        data = _vehicle_data(doc, path, source, allow_out_of_range=allow_out_of_range)
+        return _chassis_scenario(
+            doc, data, path, source, allow_out_of_range=allow_out_of_range, limits=limits
+        )
+    if doc.chassis is not None or doc.initial.gear is not None:
+        raise ConfigError(
+            f"{source}: 'chassis' and 'initial.gear' need model: vehicle_chassis (the vehicle "
+            "with its powertrain and brakes)"
+        )
+    model = veh.MODEL
     hold, inputs = _checked_inputs(source, model, doc, allow_out_of_range=allow_out_of_range)
-    _check_size(
-        source,
-        model,
-        doc.simulation,
-        max_steps=MAX_STEPS if max_steps is None else max_steps,
-        max_result_bytes=MAX_RESULT_BYTES if max_result_bytes is None else max_result_bytes,
-    )
+    _check_size(source, model, doc.simulation, **limits)
     plot = doc.plot or ["v_x", "yaw_rate", "a_y", "roll", "pitch"]
     known = set(model.output_layout.names) | set(model.output_layout.flat_names)
     known |= set(model.states.flat_names)
     bad = [c for c in plot if c not in known]
     if bad:
         raise ConfigError(f"{source}: plot: unknown channels {printable(repr(bad), 120)}")
-    # the vehicle (a file relative to the scenario, or a preset name) and the road
-    if doc.vehicle.endswith((".yaml", ".yml")):
-        from vehdyn.io.config import load_params
-
-        data = load_params(
-            veh.VehicleData, path.parent / doc.vehicle, allow_out_of_range=allow_out_of_range
-        )
-    else:
-        try:
-            check_preset_name(doc.vehicle)
-        except ConfigError as exc:
-            raise ConfigError(f"{source}: vehicle: {exc}") from None
-        if doc.vehicle not in veh.vehicle_presets():
-            raise ConfigError(
-                f"{source}: vehicle = {printable(repr(doc.vehicle), 80)}: neither a .yaml file "
-                f"nor a preset; presets: {', '.join(veh.vehicle_presets())}"
-            )
-        data = veh.load_vehicle(doc.vehicle)
+    data = _vehicle_data(doc, path, source, allow_out_of_range=allow_out_of_range)
     model = veh.vehicle_model_for(data)  # the state layout of this vehicle (twin rear tires)
     p = veh.vehicle_params(
         data, road=_road(doc.road, source, allow_out_of_range=allow_out_of_range)
@@ -296,4 +310,98 @@ def load_vehicle_scenario(
         save_every=doc.simulation.save_every,
         plot=plot,
         initial_state=initial_state,
+    )
+
+
+def _vehicle_data(doc: Any, path: Path, source: str, *, allow_out_of_range: bool) -> Any:
+    """The scenario's vehicle: a file relative to the scenario, or a preset name."""
+    from vehdyn.io.config import check_preset_name
+    from vehdyn.io.paths import printable
+    from vehdyn.models import vehicle as veh
+
+    if doc.vehicle.endswith((".yaml", ".yml")):
+        from vehdyn.io.config import load_params
+
+        data = load_params(
+            veh.VehicleData, path.parent / doc.vehicle, allow_out_of_range=allow_out_of_range
+        )
+    else:
+        try:
+            check_preset_name(doc.vehicle)
+        except ConfigError as exc:
+            raise ConfigError(f"{source}: vehicle: {exc}") from None
+        if doc.vehicle not in veh.vehicle_presets():
+            raise ConfigError(
+                f"{source}: vehicle = {printable(repr(doc.vehicle), 80)}: neither a .yaml file "
+                f"nor a preset; presets: {', '.join(veh.vehicle_presets())}"
+            )
+        data = veh.load_vehicle(doc.vehicle)
+    return data
+
+
+def _chassis_scenario(
+    doc: Any,
+    data: Any,
+    path: Path,
+    source: str,
+    *,
+    allow_out_of_range: bool,
+    limits: dict[str, int],
+) -> Any:
+    """The ``vehicle_chassis`` branch of :func:`load_vehicle_scenario`."""
+    from vehdyn.control import chassis as ch
+    from vehdyn.io.scenario import Scenario
+
+    model = ch.chassis_model()
+    name = doc.vehicle if not doc.vehicle.endswith((".yaml", ".yml")) else None
+    subs = dict(doc.chassis or {})
+    if name is None:
+        missing = [b for b in ch.SUBSYSTEMS if b not in subs]
+        if missing:
+            raise ConfigError(
+                f"{source}: chassis: a vehicle file needs a preset per sub-system; missing "
+                f"{', '.join(missing)}"
+            )
+    if doc.hold:
+        raise ConfigError(f"{source}: hold: not used with model: vehicle_chassis")
+    _, checked = _checked_inputs(source, model, doc, allow_out_of_range=allow_out_of_range)
+    from vehdyn.io.scenario import _check_size
+
+    _check_size(source, model, doc.simulation, **limits)
+    try:
+        road = _road(doc.road, source, allow_out_of_range=allow_out_of_range)
+        p = ch.chassis_params(data if name is None else name, road=road, **subs)
+    except VehdynError as exc:
+        raise ConfigError(f"{source}: chassis: {exc}") from None
+    try:
+        x0 = ch.chassis_initial_state(
+            model, p, v=doc.initial.v, gear=doc.initial.gear, x=doc.initial.x, y=doc.initial.y,
+            psi=doc.initial.psi,
+        )  # fmt: skip
+    except VehdynError as exc:
+        raise ConfigError(f"{source}: initial: {exc}") from None
+    from vehdyn.models import vehicle as veh
+
+    try:
+        mapping = veh.vehicle_inputs(model, **checked)
+    except VehdynError as exc:
+        raise ConfigError(f"{source}: inputs: {exc}") from None
+    plot = doc.plot or ["vehicle.v_x", "driveline.n_e", "vehicle.a_x", "vehicle.yaw_rate"]
+    known = set(model.output_layout.names) | set(model.output_layout.flat_names)
+    known |= set(model.states.flat_names)
+    bad = [c for c in plot if c not in known]
+    if bad:
+        raise ConfigError(f"{source}: plot: unknown channels {bad}")
+    return Scenario(
+        name=path.stem,
+        description=doc.description,
+        model=model,
+        params=p,
+        x0=x0,
+        inputs=mapping,
+        t_end=doc.simulation.t_end,
+        dt=doc.simulation.dt,
+        method=doc.simulation.method,
+        save_every=doc.simulation.save_every,
+        plot=plot,
     )
