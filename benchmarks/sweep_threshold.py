@@ -1,6 +1,6 @@
 """Choose ``vehdyn._xla.THRESHOLD``: step loops at several XLA:CPU loop byte thresholds.
 
-Run ``python benchmarks/sweep_threshold.py [N ...]``: one child process per threshold (the option
+Run ``python benchmarks/sweep_threshold.py [--cases=single,batch,vehicle] [N ...]``: one child process per threshold (the option
 must be set before JAX starts), each timing single runs (CPU time of the process) and batches
 (wall clock) of single_track_lag, the quarter car, the pitch plane and the vehicle, and reporting
 whether each step loop was hoisted into one kernel (every ``while`` of the compiled module inside
@@ -18,7 +18,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 
 
-def child(quick: bool) -> None:
+def child(cases: str) -> None:
     import re
 
     import jax
@@ -44,12 +44,17 @@ def child(quick: bool) -> None:
         c = jax.jit(fn).lower(*args).compile()
         block(c(*args))
         t = (best_cpu_time if cpu else best_time)(lambda: c(*args), repeat=3, min_time=0.0)
-        rows.append({"case": name, "ms": 1e3 * t, "steps_per_s": batch * n_steps / t,
-                     "hoisted": hoisted(c)})  # fmt: skip
-        print(json.dumps(rows[-1]), flush=True)
+        row = {"case": name, "ms": 1e3 * t, "steps_per_s": batch * n_steps / t,
+               "hoisted": hoisted(c)}  # fmt: skip
+        if not cpu:  # batches: also the CPU time of all threads (throughput of a busy machine)
+            row["cpu_ms"] = 1e3 * best_cpu_time(lambda: c(*args), repeat=3, min_time=0.0)
+        rows.append(row)
+        print(json.dumps(row), flush=True)
 
-    probs = {p["name"].split(" ")[0]: p for p in _problems(quick)}
+    probs = {p["name"].split(" ")[0]: p for p in _problems(False)}
     for key, prb in probs.items():
+        if "single" not in cases:
+            break
         src = as_input_source(prb["model"].inputs, prb["inputs"])
         n = round(prb["t_end"] / prb["dt"])
         sim = make_simulator(prb["model"], t_end=prb["t_end"], dt=prb["dt"], save_every=100)
@@ -59,10 +64,14 @@ def child(quick: bool) -> None:
     src = as_input_source(stl["model"].inputs, stl["inputs"])
     sim1 = make_simulator(stl["model"], t_end=1.0, dt=1e-3, save_every=100)
     for nb in (1, 10, 100, 1000):
+        if "batch" not in cases:
+            break
         pb = vary(stl["p"], v=np.linspace(10.0, 40.0, nb))
         x0 = np.zeros((nb, 4))
         timed(f"single_track_lag batch {nb} (1 s)", jax.vmap(sim1, in_axes=(0, 0, None)),
               (pb, x0, src), cpu=False, n_steps=1000, batch=nb)  # fmt: skip
+    if "vehicle" not in cases:
+        return
     m = veh.MODEL
     p = veh.vehicle_params("lfdm_sedan")
     eq = veh.static_equilibrium(m, p, v=20.0)
@@ -81,11 +90,15 @@ def child(quick: bool) -> None:
 
 def main() -> None:
     if os.environ.get("_SWEEP_CHILD"):
-        child(False)
+        child(os.environ["_SWEEP_CHILD"])
         return
-    thresholds = [int(float(a)) for a in sys.argv[1:]] or [65536, 1 << 20, 4 << 20, 10**8]
+    args = sys.argv[1:]
+    cases = "single,batch,vehicle"
+    if args and args[0].startswith("--cases="):
+        cases, args = args[0].split("=", 1)[1], args[1:]
+    thresholds = [int(float(a)) for a in args] or [65536, 1 << 20, 4 << 20, 10**8]
     for th in thresholds:
-        env = dict(os.environ, _SWEEP_CHILD="1",
+        env = dict(os.environ, _SWEEP_CHILD=cases,
                    XLA_FLAGS=f"--xla_backend_extra_options=xla_cpu_small_while_loop_byte_threshold={th}")  # fmt: skip
         print(f"## threshold {th}", flush=True)
         subprocess.run([sys.executable, __file__], env=env, check=True)

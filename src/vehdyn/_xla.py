@@ -5,10 +5,14 @@ XLA:CPU runs a ``while`` loop (a ``lax.scan``) as one compiled kernel only if it
 bytes-accessed *per iteration* below ``xla_cpu_small_while_loop_byte_threshold`` (default 1024
 bytes in jaxlib 0.10).  Otherwise every fused operation of every step is a separately dispatched
 kernel (~30-40 ns each), which dominates small models.  vehdyn raises the threshold to
-:data:`THRESHOLD` bytes per iteration (chosen by measurement, see docs/benchmarks.md): single runs
-and batches up to a few hundred variants of the small models become one kernel per loop, larger
-batches (whose bytes per iteration grow with the batch size) stay on XLA's per-operation path,
-which parallelises each operation over the CPU cores.
+:data:`THRESHOLD` bytes per iteration (chosen by measurement, see docs/benchmarks.md, "XLA loop
+threshold"): every single run, including the full 3-D vehicle (~0.5 MB per RK4 step) and its
+compositions with powertrain and controllers, becomes one kernel per loop.  Batches, whose bytes
+per iteration grow with the batch size, stay on XLA's per-operation path (which spreads each
+operation over the CPU cores) from about 400 variants of a small model and 2 of the vehicle up;
+batches of a small model between ~20 and ~400 variants are hoisted as well and cost ~1.2x more
+CPU time than on the per-operation path (measured) -- who runs many such batches may set
+``VEHDYN_NO_XLA_TUNING=1`` or an own ``XLA_FLAGS`` threshold (e.g. 65536).
 
 Rules:
 
@@ -31,7 +35,7 @@ import warnings
 __all__ = ["ENV_OFF", "OPTION", "THRESHOLD", "configure", "merged_flags"]
 
 OPTION = "xla_cpu_small_while_loop_byte_threshold"
-THRESHOLD = 65536
+THRESHOLD = 1 << 20
 """Bytes per loop iteration below which XLA:CPU compiles a whole loop into one kernel."""
 ENV_OFF = "VEHDYN_NO_XLA_TUNING"
 _EXTRA = "--xla_backend_extra_options="

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -18,7 +20,7 @@ def _spd(rng, scale):
     return scale * (a @ a.T + 3.0 * np.eye(3))
 
 
-@settings(max_examples=15, deadline=None)
+@settings(max_examples=6, deadline=None)  # eager assembly: ~5 s per example
 @given(st.integers(1, 5), st.integers(0, 5), st.integers(0, 2**31 - 1))
 def test_floating_base_equals_general_assembler(k, n, seed):
     rng = np.random.default_rng(seed)
@@ -64,3 +66,14 @@ def test_floating_base_equals_general_assembler(k, n, seed):
     np.testing.assert_allclose(M, M_ref, rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(Q, Q_ref, rtol=1e-12, atol=1e-8)
     np.testing.assert_allclose(M, np.asarray(M).T, atol=1e-9)
+    # W = None stands for zero partial angular velocities
+    bodies0 = [b if i == 0 else dataclasses.replace(b, J_w=np.hstack([z3, eye, 0 * W[i - 1]]))
+               for i, b in enumerate(bodies)]  # fmt: skip
+    M0_ref, Q0_ref = assemble(bodies0)
+    M0, Q0 = assemble_floating_base(
+        **{f"base_{key}": val for key, val in base.items()},
+        mass=m, inertia=Th, position=p, D=D, W=None, force=F, torque=T, a_rem=a,
+        alpha_rem=al, omega=om,
+    )  # fmt: skip
+    np.testing.assert_allclose(M0, M0_ref, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(Q0, Q0_ref, rtol=1e-12, atol=1e-8)

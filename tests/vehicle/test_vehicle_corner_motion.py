@@ -27,5 +27,7 @@ def test_strut_closed_form_equals_ad(axle, k_y):
             for fa, fb in zip(va, vb, strict=True):
                 np.testing.assert_allclose(fa, fb, rtol=0, atol=1e-15)
             continue
+        if va is None:  # closed form: identically zero
+            va = np.zeros_like(vb)
         # exact formulas vs AD of the same expressions: round-off only
         np.testing.assert_allclose(va, vb, rtol=0, atol=1e-14, err_msg=name)

@@ -383,7 +383,8 @@ def assemble_floating_base(
     ``3 x n`` blocks.
 
     Shapes: base ``mass`` (), ``inertia`` (3, 3), vectors (3,); carried ``mass`` (k,),
-    ``inertia`` (k, 3, 3), ``position`` (k, 3), ``D`` and ``W`` (k, 3, n), vectors (k, 3).
+    ``inertia`` (k, 3, 3), ``position`` (k, 3), ``D`` and ``W`` (k, 3, n) (``W=None``: zero,
+    its terms are left out), vectors (k, 3).
     Returns ``M`` (n+6, n+6) and ``Q`` (n+6,).
     """
     m, Th, p = mass, inertia, position
@@ -403,15 +404,14 @@ def assemble_floating_base(
     M_ww = base_inertia + jnp.sum(
         m[:, None, None] * (pp[:, None, None] * eye - p[:, :, None] * p[:, None, :]) + Th, axis=0
     )
-    ThW = jnp.sum(Th[:, :, :, None] * W[:, None, :, :], axis=2)  # (k, 3, n)
     M_vs = jnp.sum(m[:, None, None] * D, axis=0)
     pxD = _cross(jnp.broadcast_to(mp[:, None, :], D.swapaxes(1, 2).shape), D.swapaxes(1, 2))
-    M_ws = jnp.sum(pxD.swapaxes(1, 2) + ThW, axis=0)
-    M_ss = jnp.sum(
-        m[:, None, None] * jnp.sum(D[:, :, :, None] * D[:, :, None, :], axis=1)
-        + jnp.sum(W[:, :, :, None] * ThW[:, :, None, :], axis=1),
-        axis=0,
-    )
+    M_ws = jnp.sum(pxD.swapaxes(1, 2), axis=0)
+    M_ss = jnp.sum(m[:, None, None] * jnp.sum(D[:, :, :, None] * D[:, :, None, :], axis=1), 0)
+    if W is not None:
+        ThW = jnp.sum(Th[:, :, :, None] * W[:, None, :, :], axis=2)  # (k, 3, n)
+        M_ws = M_ws + jnp.sum(ThW, axis=0)
+        M_ss = M_ss + jnp.sum(W[:, :, :, None] * ThW[:, :, None, :], axis=(0, 1))
     f = force - m[:, None] * a_rem
     Th_w = jnp.sum(Th * omega[:, None, :], axis=-1)
     Th_a = jnp.sum(Th * alpha_rem[:, None, :], axis=-1)
@@ -422,7 +422,9 @@ def assemble_floating_base(
     t_b = base_torque - Tb_a - _cross(base_omega, Tb_w)
     Q_v = f_b + jnp.sum(f, axis=0)
     Q_w = t_b + jnp.sum(_cross(p, f) + t, axis=0)
-    Q_s = jnp.sum(D * f[:, :, None] + W * t[:, :, None], axis=(0, 1))
+    Q_s = jnp.sum(D * f[:, :, None], axis=(0, 1))
+    if W is not None:
+        Q_s = Q_s + jnp.sum(W * t[:, :, None], axis=(0, 1))
     M = jnp.block([[M_vv, M_vw, M_vs], [M_vw.T, M_ww, M_ws], [M_vs.T, M_ws.T, M_ss]])
     return M, jnp.concatenate([Q_v, Q_w, Q_s])
 

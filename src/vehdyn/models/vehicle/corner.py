@@ -126,7 +126,7 @@ class AxleMotion(NamedTuple):
 
     geo: CornerGeometry
     D: Any  # (2, 3, 2) dr_c/ds_j
-    W: Any  # (2, 3, 2) partial angular velocities vee(dR_c/ds_j R_c^T)
+    W: Any  # (2, 3, 2) partial angular velocities vee(dR_c/ds_j R_c^T); None where zero
     v_rel: Any  # (2, 3) dr_c/dt along (s', u')
     w_rel: Any  # (2, 3) carrier angular velocity relative to the chassis
     a_rel: Any  # (2, 3) d/dt|_z v_rel (second derivative along (s', u'))
@@ -153,7 +153,7 @@ def _strut_motion(k: StrutKinematics, s: Any, u: Any, sd: Any, ud: Any) -> AxleM
     return AxleMotion(
         geo=geo,
         D=col[:, :, None] * eye2[:, None, :],
-        W=jnp.zeros((2, 3, 2)),
+        W=None,  # the carrier does not turn with the travel
         v_rel=col * sd[:, None],
         w_rel=jnp.stack([z2, z2, jnp.broadcast_to(wz, (2,))], axis=-1),
         a_rel=z23,

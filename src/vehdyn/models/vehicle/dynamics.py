@@ -102,10 +102,15 @@ def kinematics(data: Any, s: Any, u: Any, sd: Any, ud: Any) -> dict[str, Any]:
     )
     cat = lambda name: jnp.concatenate([getattr(f, name), getattr(r, name)], axis=0)  # noqa: E731
     bd = lambda name: _block_diag(getattr(f, name), getattr(r, name))  # noqa: E731
+    if f.W is None and r.W is None:
+        W = None  # no axle turns its carriers with the travel (straight struts): no terms
+    else:
+        zW = jnp.zeros((2, 3, 2))
+        W = _block_diag(zW if f.W is None else f.W, zW if r.W is None else r.W)
     return {
         "geo": geo,
         "D": bd("D"),  # (4, 3, 4)
-        "W": bd("W"),  # (4, 3, 4)
+        "W": W,  # (4, 3, 4) or None
         "v_rel": cat("v_rel"),
         "w_rel": cat("w_rel"),
         "a_rel": cat("a_rel"),
