@@ -16,10 +16,13 @@ velocities of the carrier rotation, ``vee(dR/ds R^T)``).  Every translational an
 equation is projected in chassis components, which is exact when the accelerations are the
 chassis-axis components of the *inertial* accelerations: the remainders are
 ``a^R = d/dt|_z v_i + w_b x v_i`` and ``alpha^R = d/dt|_z w_i + w_b x w_i`` (the second
-derivatives of the kinematics along the motion by ``jax.jvp``).  :func:`vehdyn.core.multibody.assemble`
-gives ``M(q)`` (Eq. (3.45)) and ``Q`` (Eq. (3.46) with the velocity terms, Eq. (3.47)), and the
-10 x 10 system is solved by the unrolled :func:`vehdyn.core.multibody.solve_spd` (no LAPACK call in
-the step loop).
+derivatives of the kinematics along the motion: in closed form for straight struts, by
+``jax.jvp`` for axle tables, :func:`~vehdyn.models.vehicle.corner.axle_motion`).
+:func:`vehdyn.core.multibody.assemble_floating_base` gives ``M(q)`` (Eq. (3.45)) and ``Q``
+(Eq. (3.46) with the velocity terms, Eq. (3.47)) from the block structure of a free chassis
+carrying four bodies (the same matrices as :func:`vehdyn.core.multibody.assemble` of the five
+bodies), and the 10 x 10 system is solved by the unrolled
+:func:`vehdyn.core.multibody.solve_spd` (no LAPACK call in the step loop).
 
 Wheel spin: with the *absolute* spin ``Omega_i`` (wheel angular velocity about its axle ``e_y``)
 as coordinate, the axial Euler equation of the axisymmetric wheel decouples exactly,
