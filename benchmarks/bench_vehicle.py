@@ -5,8 +5,9 @@ resistance), timed in CPU time of the process (``common.best_cpu_time``; one thr
 loop is one kernel).  Also: the compiled step loop (fusions, custom calls: there must be none,
 whether every ``while`` was hoisted into one kernel), the cost of one right-hand side
 (``cost_analysis`` with the parameter-only work hoisted, as in the simulator), a batch of
-variants (front spring rate; wall clock) and the compile time cold and from JAX's persistent
-cache (two child processes sharing a fresh cache folder).
+variants (front spring rate; wall clock) by ``jax.vmap`` and, for comparison, by ``lax.map``
+(one variant after the other, each loop one kernel), and the compile time cold and from JAX's
+persistent cache (two child processes sharing a fresh cache folder).
 """
 
 from __future__ import annotations
@@ -123,6 +124,11 @@ def run(quick: bool) -> list[dict[str, Any]]:
     )
     block(simb(pb, xb, src).x)
     wb = best_time(lambda: simb(pb, xb, src).x, repeat=2, min_time=0.0)
+    # the same variants one after the other (lax.map): each run's loop stays one kernel
+    one = make_simulator(m, t_end=t_b, dt=dt, save_every=50)
+    simm = jax.jit(lambda pb, xb: jax.lax.map(lambda a: one(a[0], a[1], src).x, (pb, xb)))
+    block(simm(pb, xb))
+    wm = best_time(lambda: simm(pb, xb), repeat=2, min_time=0.0)
     row = {
         "kind": "simulation",
         "model": "vehicle lfdm_sedan 3-D, 4 dynamic TMeasy wheels (RK4)",
@@ -144,6 +150,8 @@ def run(quick: bool) -> list[dict[str, Any]]:
                    rep["custom_calls"], "-", "0"),
         metric_row("vehicle", f"while loops hoisted into one kernel (of {rep['while']})",
                    rep["hoisted"], "-", str(rep["while"])),
+        metric_row("vehicle", f"batch of {n_batch} by lax.map over variants (not vmap), wall",
+                   n_batch * round(t_b / dt) / wm, "vehicle-steps/s", ">= 8e6"),
         metric_row("vehicle", "flops per right-hand side", cost["flops"], "-"),
         metric_row("vehicle", "bytes accessed per right-hand side", cost["bytes"], "B"),
         metric_row("vehicle", "fusions per right-hand side", cost["fusions"], "-"),
