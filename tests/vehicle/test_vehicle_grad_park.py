@@ -72,10 +72,9 @@ def _theta():
     )
 
 
-def _check_against_fd(g, theta, eq):
+def _check_against_fd(g, theta, eq, f):
     assert np.all(np.isfinite(g))
     assert np.all(g != 0.0)  # every parameter moves the cost
-    f = jax.jit(_cost)
     for i in range(3):
         h = 1e-4 * float(theta[i])
         e = jnp.zeros(3).at[i].set(h)
@@ -93,7 +92,15 @@ def test_forward_gradient_of_lane_change_cost_matches_finite_differences():
     # (the transposed 250-step loop with the stored residuals) takes minutes
     eq = veh.static_equilibrium(MODEL, veh.vehicle_params(DATA), v=20.0)
     theta = _theta()
-    _check_against_fd(np.asarray(jax.jit(jax.jacfwd(_cost))(theta, eq)), theta, eq)
+
+    def cost_and_cost(th, eq):
+        c = _cost(th, eq)
+        return c, c
+
+    # one compiled function gives the gradient and (as aux) the cost for the differences
+    grad_and_cost = jax.jit(jax.jacfwd(cost_and_cost, has_aux=True))
+    g = np.asarray(grad_and_cost(theta, eq)[0])
+    _check_against_fd(g, theta, eq, lambda th, eq: grad_and_cost(th, eq)[1])
 
 
 # reverse mode through the same loop: its compile did not finish within 10 minutes on the loaded
@@ -102,4 +109,4 @@ def test_forward_gradient_of_lane_change_cost_matches_finite_differences():
 def test_grad_of_lane_change_cost_matches_finite_differences():
     eq = veh.static_equilibrium(MODEL, veh.vehicle_params(DATA), v=20.0)
     theta = _theta()
-    _check_against_fd(np.asarray(jax.jit(jax.grad(_cost))(theta, eq)), theta, eq)
+    _check_against_fd(np.asarray(jax.jit(jax.grad(_cost))(theta, eq)), theta, eq, jax.jit(_cost))
