@@ -6,11 +6,12 @@ bytes-accessed *per iteration* below ``xla_cpu_small_while_loop_byte_threshold``
 bytes in jaxlib 0.10).  Otherwise every fused operation of every step is a separately dispatched
 kernel (~30-40 ns each), which dominates small models.  vehdyn raises the threshold to
 :data:`THRESHOLD` bytes per iteration (chosen by measurement, see docs/benchmarks.md, "XLA loop
-threshold"): every single run measured, including the full 3-D vehicle (~0.5 MB per RK4 step)
-and the straight-line car with driveline, brakes, ABS and TCS, becomes one kernel per loop.  Batches, whose bytes
+threshold"): every single run measured, including the full 3-D vehicle (XLA's estimate
+0.25-0.5 MiB per RK4 step) and the straight-line car with driveline, brakes, ABS and TCS,
+becomes one kernel per loop.  Batches, whose bytes
 per iteration grow with the batch size, stay on XLA's per-operation path (which spreads each
-operation over the CPU cores) from about 400 variants of a small model up (a vehicle batch, at
-~0.5 MB per variant and step, from two variants up, by that estimate);
+operation over the CPU cores) from about 400 variants of a small model up (a vehicle batch from
+a few variants up, by that estimate);
 batches of a small model between ~20 and ~400 variants are hoisted as well and cost ~1.2x more
 CPU time than on the per-operation path (measured) -- who runs many such batches may set
 ``VEHDYN_NO_XLA_TUNING=1`` or an own ``XLA_FLAGS`` threshold (e.g. 65536).
