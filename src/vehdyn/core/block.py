@@ -227,7 +227,11 @@ def _parse_end(
     text: str, blocks: Mapping[str, Block], kind: str, own: Callable[[Block], SignalLayout]
 ) -> _End:
     base, labels = parse_channel(text)
-    bname, dot, sname = base.rpartition(".")
+    head, dot, rest = base.partition(".")
+    if dot and head in blocks:  # "car.vehicle.x": signal "vehicle.x" of a nested composition
+        bname, sname = head, rest
+    else:
+        bname, dot, sname = base.rpartition(".")
     if not dot or bname not in blocks:
         raise VehdynError(
             f"connection {kind} {text!r}: expected 'block.signal' with a block among "

@@ -10,7 +10,11 @@
   at its steady value and the brake is applied to the target deceleration (or the drive force is
   released); metrics: yaw rate and side slip 1 s after the event, change of path curvature,
   lateral deviation from the circle.
-* µ-split braking needs per-wheel road friction, i.e. the full vehicle; not provided yet.
+* :func:`mu_split` (ISO 14512 style): straight-line braking with the left and right wheels on
+  different friction (a :class:`~vehdyn.road.analytic.MuSplit` road), steering wheel held at zero
+  (the open-loop "steering fixed" variant) and no ABS: the yaw the unequal brake forces cause,
+  the lateral deviation, the stopping distance.  Needs a plant with per-wheel road friction
+  (the full 3-D vehicle; :meth:`TestVehicle.on_road`).
 
 Turn manoeuvres: the characteristic values 1 s after the event (ISO 7975 / ISO 9816 use the
 values at ``t_n = 1 s``): yaw-rate ratio ``r(t_n) / r_0``, yaw-angle deviation from the steady
@@ -66,11 +70,11 @@ def straight_stop(
     a_est = min(F / veh.mass, 12.0)
     if t_end is None:
         t_end = round(t_brake + rise_time + 1.3 * v / a_est + 1.0, 1)
-    inputs = {
-        "delta_sw": ConstantInput(np.float64(0.0)),
-        "F_drive": StepInput(t_brake, veh.road_load(v), 0.0),
-        "F_brake": RampStep(t_start=t_brake, amplitude=F, rate=F / rise_time),
-    }
+    inputs = veh.inputs(
+        delta_sw=ConstantInput(np.float64(0.0)),
+        F_drive=StepInput(t_brake, veh.road_load(v), 0.0),
+        F_brake=RampStep(t_start=t_brake, amplitude=F, rate=F / rise_time),
+    )
     res = vehdyn.simulate(
         veh.model, veh.params, veh.model.state_vector(veh.initial_state(v)), inputs,
         t_end=t_end, dt=veh.dt, strict=True,
@@ -86,6 +90,79 @@ def straight_stop(
         table=[m.to_dict()],
         metrics=metrics,
     )
+
+
+def mu_split(
+    veh: TestVehicle,
+    *,
+    v: float = 80.0 / 3.6,
+    mu_high: float = 1.0,
+    mu_low: float = 0.3,
+    high_side: str = "left",
+    F_brake: float | None = None,
+    rise_time: float = 0.2,
+    t_brake: float = 0.5,
+    t_end: float | None = None,
+) -> ManoeuvreResult:
+    """µ-split braking from ``v`` [m/s] (module docstring).
+
+    ``mu_high``, ``mu_low`` [-]: road friction (relative to the tire data) on the two sides,
+    ``high_side`` ``"left"`` or ``"right"``; ``F_brake`` [N] the brake force demand (default
+    ``(mu_high + mu_low)/2 m g``: what both sides could carry on average, so the low-µ wheels
+    lock -- there is no ABS in the plant).
+    """
+    from vehdyn.road.analytic import MuSplit
+    from vehdyn.road.base import FlatRoad
+
+    f = "braking mu-split"
+    v = _check(f, "v", v, "m/s")
+    mu_high = _check(f, "mu_high", mu_high, "-")
+    mu_low = _check(f, "mu_low", mu_low, "-")
+    if high_side not in ("left", "right"):
+        raise ParameterError(f"{f}: high_side = {high_side!r}: expected 'left' or 'right'")
+    if F_brake is None:
+        F_brake = 0.5 * (mu_high + mu_low) * veh.mass * 9.81
+    F = _check(f, "F_brake", F_brake, "N")
+    rise_time = _check(f, "rise_time", rise_time, "s")
+    left, right = (mu_high, mu_low) if high_side == "left" else (mu_low, mu_high)
+    road = MuSplit(base=FlatRoad(mu=1.0), y_split=0.0, mu_left=left, mu_right=right, edge=0.05)
+    params = veh.on_road(road)
+    if t_end is None:
+        t_end = round(t_brake + rise_time + 1.5 * v / (0.5 * (mu_high + mu_low) * 9.81) + 1.0, 1)
+    inputs = veh.inputs(
+        delta_sw=ConstantInput(np.float64(0.0)),
+        F_drive=StepInput(t_brake, veh.road_load(v), 0.0),
+        F_brake=RampStep(t_start=t_brake, amplitude=F, rate=F / rise_time),
+    )
+    res = vehdyn.simulate(
+        veh.model, params, veh.model.state_vector(veh.initial_state(v)), inputs,
+        t_end=t_end, dt=veh.dt, strict=True,
+    )  # fmt: skip
+    ch = veh.channels(res)
+    m = mt.braking(ch["t"], ch["x"], ch["y"], ch["psi"], ch["v"], ch["yaw_rate"], t_brake=t_brake)
+    k0 = int(np.searchsorted(ch["t"], t_brake))
+    metrics = {
+        "v_0_kmh": m.v_0 * 3.6,
+        **m.to_dict(),
+        "mu_high": mu_high,
+        "mu_low": mu_low,
+        "high_side": high_side,
+        "yaw_towards_high_mu": bool(
+            (m.yaw_angle_change > 0) == (high_side == "left") and abs(m.yaw_angle_change) > 0
+        ),
+        "beta_max": float(np.max(np.abs(ch["beta"][k0:]))),
+    }
+    return ManoeuvreResult(
+        name="braking_mu_split",
+        vehicle=veh.name,
+        options={
+            "v": v, "mu_high": mu_high, "mu_low": mu_low, "high_side": high_side, "F_brake": F,
+            "rise_time": rise_time, "t_brake": t_brake, "t_end": t_end,
+        },
+        runs={"mu_split": ch},
+        table=[m.to_dict()],
+        metrics=metrics,
+    )  # fmt: skip
 
 
 def _steady_turn(
@@ -148,12 +225,12 @@ def _turn_event(
     a_y = _check(f, "a_y", a_y, "m/s^2")
     car0, d_sw, F_d = _steady_turn(veh, R, a_y, t_settle)
     t_event = 0.5
-    inputs = {
-        "delta_sw": ConstantInput(np.float64(d_sw)),  # steering wheel held
-        "F_drive": StepInput(t_event, F_d, 0.0),
-        "F_brake": RampStep(t_start=t_event, amplitude=brake, rate=brake / 0.2)
+    inputs = veh.inputs(
+        delta_sw=ConstantInput(np.float64(d_sw)),  # steering wheel held
+        F_drive=StepInput(t_event, F_d, 0.0),
+        F_brake=RampStep(t_start=t_event, amplitude=brake, rate=brake / 0.2)
         if brake > 0 else ConstantInput(np.float64(0.0)),
-    }  # fmt: skip
+    )  # fmt: skip
     res = vehdyn.simulate(
         veh.model, veh.params, car0, inputs, t_end=t_event + t_after, dt=veh.dt, strict=True
     )

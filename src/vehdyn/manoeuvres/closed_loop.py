@@ -155,9 +155,11 @@ class ClosedLoop:
     def external_inputs(self, **sources: InputSource) -> dict[str, InputSource]:
         """Input mapping: given sources, zeros for the other external inputs."""
         out: dict[str, InputSource] = {}
-        for name in self.model.inputs.names:
+        for sig in self.model.inputs.signals:
+            name = sig.name
             short = name.split(".")[-1]
-            out[name] = sources.get(short, sources.get(name, ConstantInput(np.float64(0.0))))
+            zero = ConstantInput(np.zeros(sig.shape))
+            out[name] = sources.get(short, sources.get(name, zero))
         return out
 
     def channels(self, res: Any) -> dict[str, np.ndarray]:
@@ -179,14 +181,15 @@ class ClosedLoop:
 def _compose(veh: TestVehicle, lateral: bool, longitudinal: bool) -> Composite:
     blocks: dict[str, Any] = {"car": veh.block}
     conns: list[tuple[str, str]] = []
+    own = veh.channel_map  # standard name -> the plant's output name
     if lateral:
         blocks["driver"] = LATERAL_DRIVER
-        conns += [(f"car.{a}", f"driver.{b}") for a, b in _LATERAL_LINKS]
+        conns += [(f"car.{own.get(a, a)}", f"driver.{b}") for a, b in _LATERAL_LINKS]
         conns.append(("driver.delta_sw", "car.delta_sw"))
     if longitudinal:
         blocks["speed"] = LONGITUDINAL_DRIVER
         conns += [
-            ("car.v_x", "speed.v_x"),
+            (f"car.{own.get('v_x', 'v_x')}", "speed.v_x"),
             ("speed.F_drive", "car.F_drive"),
             ("speed.F_brake", "car.F_brake"),
         ]

@@ -46,11 +46,12 @@ def _run(veh: TestVehicle, v: float, steer: Any, t_end: float, *, batch: bool = 
     shape: tuple[int, ...] = ()
     if batch:  # every leaf of a batched input carries the batch axis
         shape = (int(np.shape(jax.tree_util.tree_leaves(steer)[0])[0]),)
-    inputs = {
-        "delta_sw": steer,
-        "F_drive": ConstantInput(np.full(shape, veh.road_load(v))),
-        "F_brake": ConstantInput(np.zeros(shape)),
-    }
+    inputs = veh.inputs(
+        batch=shape[0] if shape else None,
+        delta_sw=steer,
+        F_drive=ConstantInput(np.full(shape, veh.road_load(v))),
+        F_brake=ConstantInput(np.zeros(shape)),
+    )
     x0 = veh.model.state_vector(veh.initial_state(v))
     if batch:
         return vehdyn.simulate_batch(

@@ -42,6 +42,11 @@ MANOEUVRES: dict[str, tuple[str, str, dict[str, Any], str]] = {
     "throttle-off-in-turn": ("braking", "throttle_off", {}, "ISO 9816 power-off in a turn"),
     "braking-straight": ("braking", "straight_stop", {},
                          "straight-line stop (ISO 21994 style): distance, MFDD, deviation"),
+    "braking-mu-split": ("braking", "mu_split", {},
+                         "mu-split braking, steering fixed (ISO 14512 style; full vehicle)"),
+    "straight-ahead-random-road": ("straight_ahead", "random_road", {},
+                                   ("straight ahead on random roads with the lane-keeping "
+                                    "driver: steering activity (Fig. 6.5; full vehicle)")),
 }  # fmt: skip
 
 

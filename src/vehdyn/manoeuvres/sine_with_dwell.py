@@ -35,11 +35,12 @@ DEG = math.pi / 180.0
 
 
 def _batch(veh: TestVehicle, steer: Any, n: int, v: float, F_drive: float, t_end: float) -> Any:
-    inputs = {
-        "delta_sw": steer,
-        "F_drive": ConstantInput(np.full((n,), F_drive)),
-        "F_brake": ConstantInput(np.zeros((n,))),
-    }
+    inputs = veh.inputs(
+        batch=n,
+        delta_sw=steer,
+        F_drive=ConstantInput(np.full((n,), F_drive)),
+        F_brake=ConstantInput(np.zeros((n,))),
+    )
     x0 = veh.model.state_vector(veh.initial_state(v))
     return vehdyn.simulate_batch(
         veh.model, veh.params, x0, inputs, t_end=t_end, dt=veh.dt, batch_inputs=True

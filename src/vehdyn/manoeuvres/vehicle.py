@@ -46,6 +46,15 @@ STANDARD_UNITS = {
     "roll": "rad",
     "F_z1": "N",
     "F_z2": "N",
+    "F_z": "N",
+    "F_z_fl": "N",
+    "F_z_fr": "N",
+    "F_z_rl": "N",
+    "F_z_rr": "N",
+    "delta_sw_rate": "rad/s",
+    "e_lat": "m",
+    "pitch": "rad",
+    "z": "m",
     "F_drive": "N",
     "F_brake": "N",
 }
@@ -74,16 +83,32 @@ class TestVehicle:
     initial_state: Callable[..., Any]  # (v [m/s], x, y [m]) -> state mapping, heading along x
     channel_map: Mapping[str, str]  # standard name -> plant channel name
     feedthrough: Mapping[str, tuple[str, ...]] | None = None  # of the plant's outputs
+    derived: Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]] | None = None
+    """Channels computed from the mapped ones (e.g. ``delta`` from the wheels' steer angles)."""
+    road_setter: Callable[[Any, Any], Any] | None = None
+    """``(params, road) -> params`` on another road surface (plants with a road contact)."""
 
     __test__ = False  # not a pytest class
 
     @property
     def block(self) -> Any:
         """The plant as a :class:`~vehdyn.core.block.Block` (for compositions with drivers)."""
-        from vehdyn.core.block import Block
+        from vehdyn.core.block import Block, Composite
 
+        if isinstance(self.model, Composite):
+            return self.model.as_block()
         ft = None if self.feedthrough is None else tuple(sorted(self.feedthrough.items()))
         return Block.from_model(self.model, feedthrough=ft)  # type: ignore[arg-type]  # hashable form
+
+    def on_road(self, road: Any) -> Any:
+        """The plant's parameters on the road surface ``road`` (a :mod:`vehdyn.road` surface:
+        µ-split, random tracks, ...); only plants with a road contact have one."""
+        if self.road_setter is None:
+            raise ConfigError(
+                f"vehicle {self.name}: the plant has no road contact (per-wheel friction, road "
+                "height); use a full 3-D vehicle such as lfdm_sedan_3d"
+            )
+        return self.road_setter(self.params, road)
 
     def road_load(self, v: float) -> float:
         """Rolling resistance and air drag at speed ``v`` [m/s], N."""
@@ -98,11 +123,32 @@ class TestVehicle:
         """Standard channels of a result of the plant (or of a composition holding it under
         ``prefix``, e.g. ``"car."``)."""
         out: dict[str, np.ndarray] = {"t": np.asarray(res.t)}
-        names = set(res.channel_names)
+        names = set(res.channel_names) | set(res.signal_names)
         for std, own in self.channel_map.items():
             key = own if own in names else prefix + own
             if key in names:
                 out[std] = np.asarray(res[key])
+        if self.derived is not None:
+            out.update(self.derived(out))
+        return out
+
+    def inputs(self, *, batch: int | None = None, **sources: Any) -> dict[str, Any]:
+        """Input mapping of the plant: the given sources (``delta_sw``, ``F_drive``,
+        ``F_brake``, ...), zeros for every other input of the plant (e.g. the wind); with
+        ``batch = n`` the zeros carry a leading batch axis of ``n`` (``batch_inputs=True``)."""
+        from vehdyn.core.inputs import ConstantInput
+
+        out: dict[str, Any] = {}
+        lay = self.model.inputs
+        lead = () if batch is None else (int(batch),)
+        for s in lay.signals:
+            out[s.name] = sources.get(s.name, ConstantInput(np.zeros(lead + tuple(s.shape))))
+        unknown = sorted(set(sources) - set(lay.names))
+        if unknown:
+            raise ConfigError(
+                f"vehicle {self.name}: unknown input(s) {', '.join(unknown)}; inputs: "
+                f"{', '.join(lay.names)}"
+            )
         return out
 
 
@@ -144,7 +190,34 @@ def _planar_midsize() -> TestVehicle:
     )
 
 
-_BUILTIN: dict[str, Callable[[], TestVehicle]] = {"midsize_planar": _planar_midsize}
+def _lfdm_sedan_3d(*, c_arb_front: float = 0.0) -> TestVehicle:
+    from vehdyn.manoeuvres.full_vehicle import full_vehicle
+    from vehdyn.models.vehicle import load_vehicle
+
+    data = load_vehicle("lfdm_sedan")
+    tag = ""
+    if c_arb_front > 0.0:
+        data = data.replace(front=data.front.replace(c_arb=c_arb_front))
+        tag = f", front anti-roll bar {c_arb_front:g} N m/rad"
+    return full_vehicle(
+        "lfdm_sedan_3d" + ("_arb" if c_arb_front > 0.0 else ""),
+        data,
+        description=f"LFDM sedan, full 3-D vehicle (preset lfdm_sedan), rear-wheel drive{tag}",
+        drive="rear",
+        brake_front=0.7,
+    )
+
+
+LFDM_ARB_FRONT = 250000.0
+"""Front anti-roll bar [N m/rad, per lever angle] of ``lfdm_sedan_3d_arb`` (the preset has none):
+with the 1 m levers it adds ``c_arb t^2`` = 637 kN m/rad of roll stiffness at the front axle, as
+much as the front springs give (``c t^2 / 2`` with 500 kN/m corner springs)."""
+
+_BUILTIN: dict[str, Callable[[], TestVehicle]] = {
+    "midsize_planar": _planar_midsize,
+    "lfdm_sedan_3d": _lfdm_sedan_3d,
+    "lfdm_sedan_3d_arb": lambda: _lfdm_sedan_3d(c_arb_front=LFDM_ARB_FRONT),
+}
 _CACHE: dict[str, TestVehicle] = {}
 
 

@@ -132,7 +132,7 @@ def _cornering(res: Any) -> list[tuple[str, Any]]:
     ch = next(iter(res.runs.values()))
     ay = np.abs(ch["a_y"])
     names = [n for n in ("delta_sw", "beta", "roll") if n in ch]
-    loads = [n for n in ch if n.startswith("F_z")]
+    loads = ["F_z"] if "F_z" in ch else [n for n in ("F_z1", "F_z2") if n in ch]
     n_p = len(names) + (1 if loads else 0)
     fig, axes = plt.subplots(n_p, 1, sharex=True, figsize=(7, 2.2 * n_p + 0.8))
     axes = np.atleast_1d(axes)

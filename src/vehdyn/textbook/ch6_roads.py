@@ -20,17 +20,7 @@ from vehdyn.textbook.registry import Reproduction
 CHAPTER = 6
 TITLE = "Driving straight ahead: random road profiles (6.1.3.1)"
 
-NOT_REPRODUCED = (
-    "Fig. 6.1 (6.1.1): steady-state cornering on R = 100 m, understeer, front anti-roll bar",
-    "Figs. 6.2, 6.3 (6.1.2): real step input and step steer at 100 km/h",
-    "Fig. 6.5 (6.1.3.2): steering-activity histograms at 90 km/h",
-    (
-        "6.2: the coach of Table 6.1, Figs. 6.6-6.8, lift-off at a_y = 0.4 g / 0.35 g, roll angle "
-        "laden 50 % larger"
-    ),
-    "6.3: three rear axles, Figs. 6.9, 6.10",
-    "Fig. 6.4: a random draw of the same PSD, not the notes' country-road profile",
-)
+NOT_REPRODUCED = ("Fig. 6.4: a random draw of the same PSD, not the notes' country-road profile",)
 """Printed figures and numbers of chapter 6 that vehdyn does not reproduce."""
 
 
