@@ -165,3 +165,65 @@ def test_driver_follows_circle_on_full_vehicle(circle_run) -> None:
     assert np.all(fz[:, 1] > fz[:, 0])
     assert np.all(fz[:, 3] > fz[:, 2])
     assert math.isfinite(circle_run.metrics["a_y_max"])
+
+
+# -- cheap checks (no simulation) ---------------------------------------------------------------
+
+
+def test_plant_inputs_zero_fill_and_names(veh) -> None:
+    from vehdyn.core.inputs import ConstantInput
+
+    u = veh.inputs(F_drive=ConstantInput(np.float64(100.0)))
+    assert set(u) == {"delta_sw", "F_drive", "F_brake", "vehicle.wind"}
+    assert np.shape(u["vehicle.wind"].values) == (2,)
+    assert np.shape(veh.inputs(batch=3)["vehicle.wind"].values) == (3, 2)
+    with pytest.raises(vehdyn.ConfigError, match="unknown input"):
+        veh.inputs(M_drive=ConstantInput(np.zeros(4)))
+
+
+def test_planar_vehicle_has_no_road(veh) -> None:
+    from vehdyn.manoeuvres import braking, straight_ahead
+    from vehdyn.road.base import FlatRoad
+
+    planar = get_vehicle("midsize_planar")
+    with pytest.raises(vehdyn.ConfigError, match="no road contact"):
+        planar.on_road(FlatRoad(mu=1.0))
+    with pytest.raises(vehdyn.ConfigError, match="no road contact"):
+        braking.mu_split(planar)
+    with pytest.raises(vehdyn.ConfigError, match="no road contact"):
+        straight_ahead.random_road(planar, t_end=2.0, t_settle=1.0)
+    # the full vehicle swaps its road, nothing else
+    p = veh.on_road(FlatRoad(mu=0.5))
+    assert float(p.vehicle.road.mu) == 0.5
+    assert p.pedals is veh.params.pedals
+
+
+@pytest.mark.parametrize(
+    ("kw", "field"),
+    [({"S0": ()}, "S0"), ({"S0": (-1e-6,)}, "S0"), ({"v": 0.0}, "v"),
+     ({"t_end": 2.0, "t_settle": 3.0}, "t_end")],
+)  # fmt: skip
+def test_random_road_bad_options(veh, kw, field) -> None:
+    from vehdyn.manoeuvres import straight_ahead
+
+    with pytest.raises(vehdyn.ParameterError, match=field):
+        straight_ahead.random_road(veh, **kw)
+
+
+def test_mu_split_bad_options(veh) -> None:
+    from vehdyn.manoeuvres import braking
+
+    with pytest.raises(vehdyn.ParameterError, match="high_side"):
+        braking.mu_split(veh, high_side="up")
+    with pytest.raises(vehdyn.ParameterError, match="mu_low"):
+        braking.mu_split(veh, mu_low=0.0)
+
+
+def test_steering_ratio_of_axle_tables() -> None:
+    from vehdyn.manoeuvres.full_vehicle import steering_ratio
+    from vehdyn.models.vehicle import load_vehicle
+
+    # struts: r_pinion * steer_gain = 0.0075 * 8.889 -> 15 exactly
+    assert steering_ratio(load_vehicle("lfdm_sedan")) == pytest.approx(15.0, rel=1e-6)
+    # the mid-size McPherson table with its rack: "overall ratio about 16" (preset provenance)
+    assert 14.0 < steering_ratio(load_vehicle("midsize_rwd")) < 20.0

@@ -131,9 +131,13 @@ def test_every_chapter_lists_what_it_does_not_reproduce(chapter, tmp_path):
 # -- the known echo rows, by name ---------------------------------------------------------------
 
 
-def test_chapter6_rows_and_cli_summary(tmp_path, capsys):
+def test_chapter6_rows_and_cli_summary(tmp_path, capsys, monkeypatch):
     from vehdyn.cli.main import main
+    from vehdyn.textbook import ch6_handling
 
+    # the 3-D vehicle runs of 6.1 (three compiles of minutes) are tested in
+    # tests/textbook/test_ch6_handling.py; here the random-road rows and the summary line
+    monkeypatch.setattr(ch6_handling, "reproduce", lambda rep: None)
     out = tmp_path / "f6"
     assert main(["figures", "--chapter", "6", "--out", str(out)]) == 0
     with (out / "reproduction.csv").open() as fh:

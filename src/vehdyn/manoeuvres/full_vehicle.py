@@ -103,34 +103,42 @@ PEDAL_MAP = Block(
 """Pedal/robot block: ``delta_sw, F_drive, F_brake`` -> ``delta_sw, M_drive (4,), M_brake (4,)``."""
 
 
-def pedal_map_params(data: Any, *, drive: str = "rear", brake_front: float = 0.7) -> PedalMapParams:
+def pedal_map_params(
+    data: Any, *, drive: str | None = None, brake_front: float = 0.7
+) -> PedalMapParams:
     """Shares for a ``drive`` (``"front"``, ``"rear"``, ``"all"``: open differentials, equal
-    torque per driven wheel) and a front brake share ``brake_front`` (0 ... 1, half per wheel);
-    the lever is the loaded tire radius at the static wheel load (Eq. (2.36) inverted)."""
+    torque per driven wheel; ``None``: the data's ``xi_drive``, the front share of the drive
+    torque) and a front brake share ``brake_front`` (0 ... 1, half per wheel); the lever is the
+    loaded tire radius at the static wheel load (Eq. (2.36) inverted)."""
     from vehdyn import tire
     from vehdyn.models.vehicle.corner import static_wheel_loads
     from vehdyn.models.vehicle.params import per_corner
 
-    if drive not in DRIVES:
+    if drive is not None and drive not in DRIVES:
         raise ParameterError(f"pedal map: drive = {drive!r}: expected one of {', '.join(DRIVES)}")
     if not (isinstance(brake_front, int | float) and 0.0 <= brake_front <= 1.0):
         raise ParameterError(f"pedal map: brake_front = {brake_front!r} [-]: expected 0 ... 1")
     tp = per_corner(data.front.tire, data.rear.tire)
     r = np.asarray(tp.r0 - tire.static_deflection(static_wheel_loads(data), tp))
-    d = {"front": [0.5, 0.5, 0, 0], "rear": [0, 0, 0.5, 0.5], "all": [0.25] * 4}[drive]
+    if drive is None:
+        xi = float(data.xi_drive)
+        d = [xi / 2, xi / 2, (1 - xi) / 2, (1 - xi) / 2]
+    else:
+        d = {"front": [0.5, 0.5, 0, 0], "rear": [0, 0, 0.5, 0.5], "all": [0.25] * 4}[drive]
     b = [brake_front / 2, brake_front / 2, (1 - brake_front) / 2, (1 - brake_front) / 2]
     return PedalMapParams(r_wheel=r, drive_share=np.asarray(d, float), brake_share=np.asarray(b))
 
 
 @functools.cache
-def plant(attach: tuple[str, ...] = ()) -> Composite:
+def plant(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Composite:
     """The composition ``pedals`` + ``vehicle`` (cached: one compiled simulator per use)."""
     from vehdyn.models.vehicle import vehicle_block
 
     name = "vehicle_pedals" + ("_" + "_".join(attach) if attach else "")
+    name += "_twin" if twin_rear else ""
     return compose(
         name,
-        blocks={"pedals": PEDAL_MAP, "vehicle": vehicle_block(attach)},
+        blocks={"pedals": PEDAL_MAP, "vehicle": vehicle_block(attach, twin_rear)},
         connections=[
             ("pedals.delta_sw", "vehicle.delta_sw"),
             ("pedals.M_drive", "vehicle.M_drive"),
@@ -174,12 +182,27 @@ def _derived(ch: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     return out
 
 
+def steering_ratio(data: Any) -> float:
+    """Overall steering ratio ``delta_sw / delta`` at the design position: the rack travel per
+    steering-wheel angle times the mean road-wheel angle of the front corners per rack travel
+    (central difference on the corner kinematics, struts or axle tables alike)."""
+    from vehdyn.models.vehicle.corner import geometry
+
+    du = 1e-4
+    ang = []
+    for u in (du, -du):
+        rot = np.asarray(geometry(data, jnp.zeros(4), jnp.asarray(u)).rot)
+        ang.append(np.mean(np.arctan2(rot[:2, 1, 0], rot[:2, 0, 0])))
+    gain = (ang[0] - ang[1]) / (2 * du)  # rad per m of rack
+    return float(1.0 / (float(data.steering.r_pinion) * gain))
+
+
 def full_vehicle(
     name: str,
     data: Any,
     *,
     description: str,
-    drive: str = "rear",
+    drive: str | None = None,
     brake_front: float = 0.7,
     road: Any = None,
     front: float | None = None,
@@ -190,24 +213,27 @@ def full_vehicle(
     """A :class:`TestVehicle` of the 3-D vehicle with the data ``data`` (a
     :class:`~vehdyn.models.vehicle.VehicleData`).
 
-    ``drive``, ``brake_front``: see :func:`pedal_map_params`.  ``front``, ``rear``, ``width``:
+    ``drive``, ``brake_front``: see :func:`pedal_map_params` (``drive = None``: the data's
+    ``xi_drive``).  ``front``, ``rear``, ``width``:
     body dimensions for the cone courses (default: overhangs of 0.9 m / 1.0 m beyond the axles,
     the track plus the tire width plus 0.15 m).  ``dt`` [s]: the integration step.
     """
     from vehdyn.analysis.single_track import understeer_gradient
     from vehdyn.analysis.vehicle_single_track import single_track_of
-    from vehdyn.models.vehicle import static_equilibrium, vehicle_model, vehicle_params
+    from vehdyn.models.vehicle import static_equilibrium, vehicle_model_for, vehicle_params
+    from vehdyn.models.vehicle.corner import half_track
 
-    model = plant(())
+    twin = int(data.rear.tires) == 2
+    model = plant((), twin)
     vp = vehicle_params(data, road=road)
     pp = pedal_map_params(data, drive=drive, brake_front=brake_front)
     params = model.params_type(pedals=pp, vehicle=vp)
     c = data.chassis
     st = single_track_of(data, v=20.0)
     m_tot = float(st.m)
-    t_max = 2.0 * max(float(data.front.kin.half_track), float(data.rear.kin.half_track))
+    t_max = 2.0 * max(float(half_track(data.front.kin)), float(half_track(data.rear.kin)))
     b_tire = max(float(data.front.tire.b), float(data.rear.tire.b))
-    veh_model = vehicle_model(())
+    veh_model = vehicle_model_for(data)
 
     @functools.lru_cache(maxsize=64)
     def _eq(v: float) -> np.ndarray:
@@ -225,7 +251,8 @@ def full_vehicle(
     c_d = 0.5 * float(aero.rho) * float(aero.A) * float(aero.c_d)
     mu_grip = float(data.front.tire.FMy_N) / float(data.front.tire.Fz_N)
     L = float(st.a1) + float(st.a2)
-    driven = {"front": float(st.a2) / L, "rear": float(st.a1) / L, "all": 1.0}[drive]  # axle load
+    xi = float(np.sum(np.asarray(pp.drive_share)[:2]))  # front share of the drive
+    driven = {1.0: float(st.a2) / L, 0.0: float(st.a1) / L}.get(xi, 1.0)  # driven axle load
     return TestVehicle(
         name=name,
         description=description,
@@ -235,7 +262,7 @@ def full_vehicle(
         width=t_max + b_tire + 0.15 if width is None else float(width),
         front=float(c.a1) + 0.9 if front is None else float(front),
         rear=float(c.a2) + 1.0 if rear is None else float(rear),
-        steering_ratio=float(1.0 / (data.steering.r_pinion * data.front.kin.steer_gain)),
+        steering_ratio=steering_ratio(data),
         mass=m_tot,
         f_R=f_r,
         c_d=c_d,

@@ -190,22 +190,25 @@ def _planar_midsize() -> TestVehicle:
     )
 
 
-def _lfdm_sedan_3d(*, c_arb_front: float = 0.0) -> TestVehicle:
+def _preset_3d(
+    name: str,
+    preset: str,
+    description: str,
+    *,
+    c_arb_front: float | None = None,
+    drive: str | None = None,
+) -> TestVehicle:
+    """A vehicle preset (``vehdyn.models.vehicle``) as a test vehicle; ``c_arb_front`` [N m/rad]
+    replaces the front anti-roll bar (``0``: none); ``drive`` the driven axle (``None``: the
+    preset's ``xi_drive``)."""
     from vehdyn.manoeuvres.full_vehicle import full_vehicle
     from vehdyn.models.vehicle import load_vehicle
 
-    data = load_vehicle("lfdm_sedan")
-    tag = ""
-    if c_arb_front > 0.0:
+    data = load_vehicle(preset)
+    if c_arb_front is not None:
         data = data.replace(front=data.front.replace(c_arb=c_arb_front))
-        tag = f", front anti-roll bar {c_arb_front:g} N m/rad"
-    return full_vehicle(
-        "lfdm_sedan_3d" + ("_arb" if c_arb_front > 0.0 else ""),
-        data,
-        description=f"LFDM sedan, full 3-D vehicle (preset lfdm_sedan), rear-wheel drive{tag}",
-        drive="rear",
-        brake_front=0.7,
-    )
+        description += f", front anti-roll bar {c_arb_front:g} N m/rad"
+    return full_vehicle(name, data, description=description, drive=drive, brake_front=0.7)
 
 
 LFDM_ARB_FRONT = 250000.0
@@ -213,10 +216,24 @@ LFDM_ARB_FRONT = 250000.0
 with the 1 m levers it adds ``c_arb t^2`` = 637 kN m/rad of roll stiffness at the front axle, as
 much as the front springs give (``c t^2 / 2`` with 500 kN/m corner springs)."""
 
+_LFDM = "LFDM sedan, full 3-D vehicle (preset lfdm_sedan; the peer's 4WD as RWD here)"
+_MID = "mid-size car, full 3-D vehicle (preset {}), {}-wheel drive"
+
 _BUILTIN: dict[str, Callable[[], TestVehicle]] = {
     "midsize_planar": _planar_midsize,
-    "lfdm_sedan_3d": _lfdm_sedan_3d,
-    "lfdm_sedan_3d_arb": lambda: _lfdm_sedan_3d(c_arb_front=LFDM_ARB_FRONT),
+    "lfdm_sedan_3d": lambda: _preset_3d("lfdm_sedan_3d", "lfdm_sedan", _LFDM, drive="rear"),
+    "lfdm_sedan_3d_arb": lambda: _preset_3d(
+        "lfdm_sedan_3d_arb", "lfdm_sedan", _LFDM, c_arb_front=LFDM_ARB_FRONT, drive="rear"
+    ),
+    "midsize_rwd_3d": lambda: _preset_3d(
+        "midsize_rwd_3d", "midsize_rwd", _MID.format("midsize_rwd", "rear")
+    ),
+    "midsize_rwd_3d_no_arb": lambda: _preset_3d(
+        "midsize_rwd_3d_no_arb", "midsize_rwd", _MID.format("midsize_rwd", "rear"), c_arb_front=0.0
+    ),
+    "midsize_fwd_3d": lambda: _preset_3d(
+        "midsize_fwd_3d", "midsize_fwd", _MID.format("midsize_fwd", "front")
+    ),
 }
 _CACHE: dict[str, TestVehicle] = {}
 

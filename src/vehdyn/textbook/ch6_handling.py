@@ -1,12 +1,10 @@
 """Chapter 6.1 of the notes with the full 3-D vehicle: steady-state cornering (6.1.1, Fig. 6.1),
 step steer (6.1.2, Figs. 6.2, 6.3) and the steering activity on random roads (6.1.3.2, Fig. 6.5).
 
-The notes' cars are not given as data.  vehdyn runs the LFDM sedan (preset ``lfdm_sedan``, the
-only 3-D vehicle preset so far) as a rear-wheel-driven car (``lfdm_sedan_3d``: open
-differential on the rear axle) and, for the anti-roll-bar statement of 6.1.1, the same car with
-a front anti-roll bar (``lfdm_sedan_3d_arb``, as much roll stiffness as the front springs).  The
-sedan has very stiff 500 kN/m corner springs and tall roll centres, so it rolls little
-(0.1 deg per m/s^2) and its wheel-load differences come mostly from the roll centres.  Each
+The notes' cars are not given as data.  vehdyn runs its mid-size rear-wheel-driven car (preset
+``midsize_rwd``: McPherson front axle with an anti-roll bar, semi-trailing-arm rear axle, open
+differential on the rear axle; test vehicle ``midsize_rwd_3d``) and, for the anti-roll-bar
+statement of 6.1.1, the same car without the front bar (``midsize_rwd_3d_no_arb``).  Each
 statement of the text is a ``computed`` row: the quantity that decides it next to the notes'
 statement.
 """
@@ -22,19 +20,19 @@ from vehdyn.textbook.registry import Reproduction
 CHAPTER = 6
 TITLE = "Standard driving manoeuvres with the 3-D vehicle (6.1.1, 6.1.2, 6.1.3.2)"
 
-VEHICLE = "lfdm_sedan_3d"
-VEHICLE_ARB = "lfdm_sedan_3d_arb"
+VEHICLE = "midsize_rwd_3d"  # with its front anti-roll bar
+VEHICLE_NO_ARB = "midsize_rwd_3d_no_arb"
 A_Y_REF = 6.0  # m/s^2: where the wheel-load differences and the understeer are compared
-NOTE = "lfdm_sedan (RWD), not the notes' car"
+NOTE = "vehdyn's midsize_rwd, not the notes' car"
 
 NOT_REPRODUCED = (
     (
-        "Fig. 6.1: the notes' car (data not printed) -- the curves are the LFDM sedan's, with and "
-        "without a front anti-roll bar; the statements are checked, not the printed curves"
+        "Fig. 6.1: the notes' car (data not printed) -- the curves are vehdyn's midsize_rwd, with "
+        "and without its front anti-roll bar; the statements are checked, not the printed curves"
     ),
     (
-        "Fig. 6.3: the notes' passenger car (data not printed) and its steering amplitude -- the "
-        "LFDM sedan at 100 km/h and a_y = 4 m/s^2 (ISO 7401)"
+        "Fig. 6.3: the notes' passenger car (data not printed) and its steering amplitude -- "
+        "midsize_rwd at 100 km/h and a_y = 4 m/s^2 (ISO 7401)"
     ),
     (
         "Fig. 6.5: the notes' roads and driver -- three roads of the notes' S0 range (1e-6, "
@@ -44,7 +42,11 @@ NOT_REPRODUCED = (
         "6.2: the coach of Table 6.1, Figs. 6.6-6.8, lift-off at a_y = 0.4 g / 0.35 g, roll angle "
         "laden 50 % larger (no coach preset yet)"
     ),
-    "6.3: three rear axles, Figs. 6.9, 6.10 (no mid-size car preset with axle tables yet)",
+    (
+        "6.3: three rear axles, Figs. 6.9, 6.10 (only the semi-trailing arm exists as an axle "
+        "table of the mid-size car; single wishbone and trailing arm are not built)"
+    ),
+    "6.1.1: front-driven vehicles cannot relieve the front axle at will (no FWD run made)",
 )
 """Printed figures and numbers of 6.1-6.3 that vehdyn does not reproduce."""
 
@@ -76,7 +78,7 @@ def _steady_state_cornering(rep: Reproduction) -> None:
     from vehdyn.plot.chapter6 import fig6_1
 
     runs, res = {}, {}
-    for key, name in (("without", VEHICLE), ("with", VEHICLE_ARB)):
+    for key, name in (("without", VEHICLE_NO_ARB), ("with", VEHICLE)):
         r = iso4138.constant_radius(get_vehicle(name), R=100.0, t_end=60.0)
         res[key] = r
         runs[f"{key} front anti-roll bar"] = r.runs["constant_radius"]
@@ -92,6 +94,23 @@ def _steady_state_cornering(rep: Reproduction) -> None:
         rep.add(
             f"6.1.1 maximum lateral acceleration on R = 100 m, {key} front ARB",
             computed=m["a_y_max"], unit="m/s^2", kind="computed", source=src,
+        )  # fmt: skip
+    # "the inclination ... decides, according to (4.122) with (4.123)": the linear single-track
+    # model from the same data (no roll steer, no kinematics: the difference is the axles')
+    from vehdyn.analysis import single_track as st
+    from vehdyn.analysis.vehicle_single_track import single_track_of
+    from vehdyn.manoeuvres.vehicle import get_vehicle as _gv
+
+    for key, name in (("without", VEHICLE_NO_ARB), ("with", VEHICLE)):
+        data = _gv(name).params.vehicle.vehicle
+        EG = float(st.understeer_gradient(single_track_of(data, v=15.0, a_x=0.4)))
+        rep.add(
+            f"6.1.1 understeer gradient, Eq. (4.122)/(4.123) of the single-track model from the "
+            f"same data (axle loads at a_x = 0.4 m/s^2), {key} front ARB",
+            computed=math.degrees(EG) * 9.81, unit="deg/g", kind="computed",
+            source="Eqs. (4.122), (4.123) with single_track_of (no roll steer, no kinematics); "
+            "compare the ISO 4138 row",
+            reference=res[key].metrics["understeer_gradient_deg_per_g"],
         )  # fmt: skip
     # "weakly stable ... in the lower range, very stable but less sensitive in the limit"
     a_max = min(float(np.max(np.abs(ch0["a_y"]))), float(np.max(np.abs(ch1["a_y"]))))
@@ -130,7 +149,7 @@ def _steady_state_cornering(rep: Reproduction) -> None:
     rep.add(
         f"6.1.1 roll angle at a_y = {A_Y_REF:g} m/s^2 (without ARB), growing with a_y",
         computed=math.degrees(_at(ch0, "roll", A_Y_REF)), unit="deg", kind="computed",
-        source=src + "; 500 kN/m springs: little roll",
+        source=src,
         reference="larger with increasing a_y",
     )  # fmt: skip
     rep.add(
@@ -138,7 +157,7 @@ def _steady_state_cornering(rep: Reproduction) -> None:
         computed=float(np.all(np.diff(ch0["roll"][:: max(len(ch0["roll"]) // 50, 1)]) > 0)),
         unit="-", kind="computed", source=src, reference=1.0,
     )  # fmt: skip
-    fig = fig6_1(runs, title="Fig. 6.1: steady-state cornering, R = 100 m, RWD LFDM sedan")
+    fig = fig6_1(runs, title="Fig. 6.1: steady-state cornering, R = 100 m, RWD mid-size car (midsize_rwd)")
     rep.save_figure(fig, "fig6_1_steady_state_cornering")
 
 
@@ -190,7 +209,7 @@ def _step_steer(rep: Reproduction) -> None:
         "fig6_2_step_input",
     )
     rep.save_figure(
-        fig6_3(ch, title="Fig. 6.3: step steer, 100 km/h, RWD LFDM sedan"), "fig6_3_step_steer"
+        fig6_3(ch, title="Fig. 6.3: step steer, 100 km/h, RWD mid-size car (midsize_rwd)"), "fig6_3_step_steer"
     )
 
 
@@ -217,7 +236,7 @@ def _steering_activity(rep: Reproduction) -> None:
         reference="> 1 (the track quality is reflected in the amount of steering actions)",
     )  # fmt: skip
     rep.save_figure(
-        fig6_5(r.table, title="Fig. 6.5: steering activity at 90 km/h, RWD LFDM sedan"),
+        fig6_5(r.table, title="Fig. 6.5: steering activity at 90 km/h, RWD mid-size car (midsize_rwd)"),
         "fig6_5_steering_activity",
     )
 
