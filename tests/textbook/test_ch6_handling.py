@@ -41,7 +41,7 @@ def test_chapter_6_1_statements(tmp_path) -> None:
     assert all(r["kind"] == "computed" for r in rows.values())
     for item, r in rows.items():
         ref = r["reference"]
-        if ref.startswith("> 0") or ref.startswith("> 1"):
+        if ref.startswith(("> 0", "> 1")):
             assert float(r["computed"]) > float(ref[2]), item
         elif ref.startswith("< 1"):
             assert float(r["computed"]) < 1.0, item

@@ -157,7 +157,9 @@ def _steady_state_cornering(rep: Reproduction) -> None:
         computed=float(np.all(np.diff(ch0["roll"][:: max(len(ch0["roll"]) // 50, 1)]) > 0)),
         unit="-", kind="computed", source=src, reference=1.0,
     )  # fmt: skip
-    fig = fig6_1(runs, title="Fig. 6.1: steady-state cornering, R = 100 m, RWD mid-size car (midsize_rwd)")
+    fig = fig6_1(
+        runs, title="Fig. 6.1: steady-state cornering, R = 100 m, RWD mid-size car (midsize_rwd)"
+    )
     rep.save_figure(fig, "fig6_1_steady_state_cornering")
 
 
@@ -209,7 +211,8 @@ def _step_steer(rep: Reproduction) -> None:
         "fig6_2_step_input",
     )
     rep.save_figure(
-        fig6_3(ch, title="Fig. 6.3: step steer, 100 km/h, RWD mid-size car (midsize_rwd)"), "fig6_3_step_steer"
+        fig6_3(ch, title="Fig. 6.3: step steer, 100 km/h, RWD mid-size car (midsize_rwd)"),
+        "fig6_3_step_steer",
     )
 
 
@@ -236,7 +239,9 @@ def _steering_activity(rep: Reproduction) -> None:
         reference="> 1 (the track quality is reflected in the amount of steering actions)",
     )  # fmt: skip
     rep.save_figure(
-        fig6_5(r.table, title="Fig. 6.5: steering activity at 90 km/h, RWD mid-size car (midsize_rwd)"),
+        fig6_5(
+            r.table, title="Fig. 6.5: steering activity at 90 km/h, RWD mid-size car (midsize_rwd)"
+        ),
         "fig6_5_steering_activity",
     )
 
