@@ -137,8 +137,8 @@ def test_iso4138_understeer_gradient_vs_eq_4_122(veh, data) -> None:
     # EG itself: understeering, as Fig. 6.1's car.  The LFDM sedan is nearly neutral (equal axle
     # loads and tires: a2 c_S2 - a1 c_S1 is only the trail and rolling-resistance lever, 8 % of
     # a1 c_S1), so EG is a small difference and 5 % of it is 0.4 % of the axle balance: the
-    # bore torques and the roll camber the single-track model leaves out add 29 % (measured:
-    # 5.2e-4 against 4.04e-4 rad/(m/s^2)); bound 40 %
+    # bore torques and the roll camber the single-track model leaves out add 34 % (measured:
+    # 5.42e-4 against 4.04e-4 rad/(m/s^2); the gradient above: +2.7 %); bound 40 %
     assert r.metrics["understeer_gradient"] > 0
     assert r.metrics["understeer_gradient"] == pytest.approx(EG, rel=0.40)
 
