@@ -227,3 +227,13 @@ def test_steering_ratio_of_axle_tables() -> None:
     assert steering_ratio(load_vehicle("lfdm_sedan")) == pytest.approx(15.0, rel=1e-6)
     # the mid-size McPherson table with its rack: "overall ratio about 16" (preset provenance)
     assert 14.0 < steering_ratio(load_vehicle("midsize_rwd")) < 20.0
+
+
+def test_variants_of_one_plant_share_the_closed_loop(veh) -> None:
+    # with and without the front bar: the same plant, so one composition (one compile)
+    from vehdyn.manoeuvres.closed_loop import closed_loop
+
+    arb = get_vehicle("lfdm_sedan_3d_arb")
+    assert float(arb.params.vehicle.vehicle.front.c_arb) > 0.0
+    assert closed_loop(arb).model is closed_loop(veh).model
+    assert closed_loop(arb, lateral=False).model is closed_loop(veh, lateral=False).model

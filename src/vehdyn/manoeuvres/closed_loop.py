@@ -194,11 +194,13 @@ def _compose(veh: TestVehicle, lateral: bool, longitudinal: bool) -> Composite:
             ("speed.F_brake", "car.F_brake"),
         ]
     tag = ("_lat" if lateral else "") + ("_lon" if longitudinal else "")
+    # named by the plant model, not the test vehicle: variants of one plant (other parameter
+    # values, e.g. with and without an anti-roll bar) share one composition, hence one compile
     return compose(
-        f"{veh.name}{tag}",
+        f"{veh.model.name}{tag}",
         blocks=blocks,
         connections=conns,
-        description=f"{veh.description} with drivers",
+        description=f"{veh.model.description} with drivers",
     )
 
 
