@@ -49,6 +49,15 @@ STANDARD_UNITS = {
     "F_z": "N",
     "F_z1": "N",
     "F_z2": "N",
+    "F_z": "N",
+    "F_z_fl": "N",
+    "F_z_fr": "N",
+    "F_z_rl": "N",
+    "F_z_rr": "N",
+    "delta_sw_rate": "rad/s",
+    "e_lat": "m",
+    "pitch": "rad",
+    "z": "m",
     "F_drive": "N",
     "F_brake": "N",
 }
@@ -77,16 +86,32 @@ class TestVehicle:
     initial_state: Callable[..., Any]  # (v [m/s], x, y [m]) -> state mapping, heading along x
     channel_map: Mapping[str, str]  # standard name -> plant channel name
     feedthrough: Mapping[str, tuple[str, ...]] | None = None  # of the plant's outputs
+    derived: Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]] | None = None
+    """Channels computed from the mapped ones (e.g. ``delta`` from the wheels' steer angles)."""
+    road_setter: Callable[[Any, Any], Any] | None = None
+    """``(params, road) -> params`` on another road surface (plants with a road contact)."""
 
     __test__ = False  # not a pytest class
 
     @property
     def block(self) -> Any:
         """The plant as a :class:`~vehdyn.core.block.Block` (for compositions with drivers)."""
-        from vehdyn.core.block import Block
+        from vehdyn.core.block import Block, Composite
 
+        if isinstance(self.model, Composite):
+            return self.model.as_block()
         ft = None if self.feedthrough is None else tuple(sorted(self.feedthrough.items()))
         return Block.from_model(self.model, feedthrough=ft)  # type: ignore[arg-type]  # hashable form
+
+    def on_road(self, road: Any) -> Any:
+        """The plant's parameters on the road surface ``road`` (a :mod:`vehdyn.road` surface:
+        µ-split, random tracks, ...); only plants with a road contact have one."""
+        if self.road_setter is None:
+            raise ConfigError(
+                f"vehicle {self.name}: the plant has no road contact (per-wheel friction, road "
+                "height); use a full 3-D vehicle such as lfdm_sedan_3d"
+            )
+        return self.road_setter(self.params, road)
 
     def road_load(self, v: float) -> float:
         """Rolling resistance and air drag at speed ``v`` [m/s], N."""
@@ -101,11 +126,32 @@ class TestVehicle:
         """Standard channels of a result of the plant (or of a composition holding it under
         ``prefix``, e.g. ``"car."``)."""
         out: dict[str, np.ndarray] = {"t": np.asarray(res.t)}
-        names = set(res.channel_names)
+        names = set(res.channel_names) | set(res.signal_names)
         for std, own in self.channel_map.items():
             key = own if own in names else prefix + own
             if key in names:
                 out[std] = np.asarray(res[key])
+        if self.derived is not None:
+            out.update(self.derived(out))
+        return out
+
+    def inputs(self, *, batch: int | None = None, **sources: Any) -> dict[str, Any]:
+        """Input mapping of the plant: the given sources (``delta_sw``, ``F_drive``,
+        ``F_brake``, ...), zeros for every other input of the plant (e.g. the wind); with
+        ``batch = n`` the zeros carry a leading batch axis of ``n`` (``batch_inputs=True``)."""
+        from vehdyn.core.inputs import ConstantInput
+
+        out: dict[str, Any] = {}
+        lay = self.model.inputs
+        lead = () if batch is None else (int(batch),)
+        for s in lay.signals:
+            out[s.name] = sources.get(s.name, ConstantInput(np.zeros(lead + tuple(s.shape))))
+        unknown = sorted(set(sources) - set(lay.names))
+        if unknown:
+            raise ConfigError(
+                f"vehicle {self.name}: unknown input(s) {', '.join(unknown)}; inputs: "
+                f"{', '.join(lay.names)}"
+            )
         return out
 
 
@@ -147,7 +193,51 @@ def _planar_midsize() -> TestVehicle:
     )
 
 
-_BUILTIN: dict[str, Callable[[], TestVehicle]] = {"midsize_planar": _planar_midsize}
+def _preset_3d(
+    name: str,
+    preset: str,
+    description: str,
+    *,
+    c_arb_front: float | None = None,
+    drive: str | None = None,
+) -> TestVehicle:
+    """A vehicle preset (``vehdyn.models.vehicle``) as a test vehicle; ``c_arb_front`` [N m/rad]
+    replaces the front anti-roll bar (``0``: none); ``drive`` the driven axle (``None``: the
+    preset's ``xi_drive``)."""
+    from vehdyn.manoeuvres.full_vehicle import full_vehicle
+    from vehdyn.models.vehicle import load_vehicle
+
+    data = load_vehicle(preset)
+    if c_arb_front is not None:
+        data = data.replace(front=data.front.replace(c_arb=c_arb_front))
+        description += f", front anti-roll bar {c_arb_front:g} N m/rad"
+    return full_vehicle(name, data, description=description, drive=drive, brake_front=0.7)
+
+
+LFDM_ARB_FRONT = 250000.0
+"""Front anti-roll bar [N m/rad, per lever angle] of ``lfdm_sedan_3d_arb`` (the preset has none):
+with the 1 m levers it adds ``c_arb t^2`` = 637 kN m/rad of roll stiffness at the front axle, as
+much as the front springs give (``c t^2 / 2`` with 500 kN/m corner springs)."""
+
+_LFDM = "LFDM sedan, full 3-D vehicle (preset lfdm_sedan; the peer's 4WD as RWD here)"
+_MID = "mid-size car, full 3-D vehicle (preset {}), {}-wheel drive"
+
+_BUILTIN: dict[str, Callable[[], TestVehicle]] = {
+    "midsize_planar": _planar_midsize,
+    "lfdm_sedan_3d": lambda: _preset_3d("lfdm_sedan_3d", "lfdm_sedan", _LFDM, drive="rear"),
+    "lfdm_sedan_3d_arb": lambda: _preset_3d(
+        "lfdm_sedan_3d_arb", "lfdm_sedan", _LFDM, c_arb_front=LFDM_ARB_FRONT, drive="rear"
+    ),
+    "midsize_rwd_3d": lambda: _preset_3d(
+        "midsize_rwd_3d", "midsize_rwd", _MID.format("midsize_rwd", "rear")
+    ),
+    "midsize_rwd_3d_no_arb": lambda: _preset_3d(
+        "midsize_rwd_3d_no_arb", "midsize_rwd", _MID.format("midsize_rwd", "rear"), c_arb_front=0.0
+    ),
+    "midsize_fwd_3d": lambda: _preset_3d(
+        "midsize_fwd_3d", "midsize_fwd", _MID.format("midsize_fwd", "front")
+    ),
+}
 _CACHE: dict[str, TestVehicle] = {}
 
 
