@@ -419,19 +419,21 @@ def axle_table_reference(ref: Any, *, where: str = "") -> Any:
         if not isinstance(n, int) or isinstance(n, bool) or n < 3:
             raise ConfigError(f"{at}{k} = {printable(repr(n), 60)}: expected an integer >= 3")
         sizes[k] = n
-    opts = {"travel": (float(travel[0]), float(travel[1])), **sizes}
-    memo = (name, opts["travel"], opts["n_s"], opts["n_u"])
+    span = (float(travel[0]), float(travel[1]))
+    memo = (name, span, sizes["n_s"], sizes["n_u"])
     if memo in _TABLE_MEMO:
         return _TABLE_MEMO[memo]
     try:
-        stem = axle_table_key(name, **opts)
+        stem = axle_table_key(name, travel=span, n_s=sizes["n_s"], n_u=sizes["n_u"])
     except ConfigError as exc:
         raise ConfigError(f"{at}axle_table: {exc}") from None
     shipped = tables_dir() / f"{stem}.npz"
     if shipped.is_file():
         table = load_axle_table(shipped)
     else:
-        table = axle_table_preset(name, cache_dir=_user_table_cache(), **opts)
+        table = axle_table_preset(
+            name, cache_dir=_user_table_cache(), travel=span, n_s=sizes["n_s"], n_u=sizes["n_u"]
+        )
     _TABLE_MEMO[memo] = table
     return table
 
@@ -459,15 +461,13 @@ def write_shipped_tables(refs: list[dict[str, Any]]) -> list[Path]:
     out = []
     folder = tables_dir()
     for ref in refs:
-        opts = {
-            "travel": tuple(float(t) for t in ref.get("travel", (-0.08, 0.08))),
-            "n_s": int(ref.get("n_s", 33)),
-            "n_u": int(ref.get("n_u", 15)),
-        }
-        stem = axle_table_key(ref["axle_table"], **opts)
+        lo, hi = (float(t) for t in ref.get("travel", (-0.08, 0.08)))
+        n_s, n_u = int(ref.get("n_s", 33)), int(ref.get("n_u", 15))
+        opts = {"travel": (lo, hi), "n_s": n_s, "n_u": n_u}
+        stem = axle_table_key(ref["axle_table"], travel=(lo, hi), n_s=n_s, n_u=n_u)
         path = folder / f"{stem}.npz"
         if not path.is_file():
-            table = axle_table_preset(ref["axle_table"], **opts)
+            table = axle_table_preset(ref["axle_table"], travel=(lo, hi), n_s=n_s, n_u=n_u)
             save_axle_table(table, path, source=f"axle preset {ref['axle_table']}, {opts}")
             path.chmod(0o644)  # package data: readable by everyone (mkstemp makes it 0600)
         out.append(path)

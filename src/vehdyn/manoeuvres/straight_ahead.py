@@ -62,6 +62,7 @@ def _track_width(veh: TestVehicle) -> float:
     data = getattr(getattr(p, "vehicle", None), "vehicle", None)
     if data is None:
         veh.on_road(None)  # raises the one-line error for plants without a road contact
+        raise AssertionError("on_road(None) raises")  # pragma: no cover
     from vehdyn.models.vehicle.corner import half_track
 
     return float(half_track(data.front.kin) + half_track(data.rear.kin))

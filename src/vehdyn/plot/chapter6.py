@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -80,7 +80,7 @@ def fig6_3(ch: Mapping[str, np.ndarray], *, title: str) -> Any:
     return fig
 
 
-def fig6_5(rows: list[Mapping[str, Any]], *, title: str) -> Any:
+def fig6_5(rows: Sequence[Mapping[str, Any]], *, title: str) -> Any:
     """Steering-activity histograms, one panel per road."""
     plt = pyplot()
     fig, axes = plt.subplots(1, len(rows), figsize=(4 * len(rows), 3.6), sharey=True)
