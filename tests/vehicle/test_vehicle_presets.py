@@ -40,7 +40,13 @@ def parked(name: str) -> tuple[dict, dict]:
     return _PARKED[name]
 
 
-@pytest.mark.parametrize("name", PRESETS)
+# Suite time: every parked equilibrium compiles the vehicle (~50-70 s of CPU each); make test
+# parks one strut-table car and the twin-tire coach, the other presets run with -m manual.
+IN_SUITE = ("midsize_fwd", "coach_empty")
+PRESET_PARAMS = [n if n in IN_SUITE else pytest.param(n, marks=pytest.mark.manual) for n in PRESETS]
+
+
+@pytest.mark.parametrize("name", PRESET_PARAMS)
 def test_static_wheel_loads_equal_statics(name: str) -> None:
     d = DATA[name]
     eq, y = parked(name)
@@ -170,7 +176,7 @@ def test_coach_roll_steer_matches_the_hardpoint_kinematics() -> None:
     assert k_r > 0.1, k_r
 
 
-@pytest.mark.parametrize("name", PRESETS)
+@pytest.mark.parametrize("name", PRESET_PARAMS)
 def test_vehicle_check_passes(name: str, capsys) -> None:
     parked(name)  # compiled once (shared with the statics test)
     assert main(["vehicle", "check", name]) == 0
@@ -235,6 +241,7 @@ def _out(model, tr, name: str) -> np.ndarray:
     return np.asarray(tr.y[:, model.output_layout.index(name)])
 
 
+@pytest.mark.manual  # a second coach compile (simulator): ~2 min of CPU, outside make test
 def test_coach_straight_run_keeps_zero_sideslip_and_yaw(coach_run) -> None:
     model, run = coach_run
     d = DATA["coach_empty"]
