@@ -79,12 +79,18 @@ class TorqueConverterParams(Coupling):
     """Converter characteristics, reverse flow, lock-up clutch (module docstring)."""
 
     nu: Any = param("-", "speed-ratio breakpoints omega_t / omega_p, from 0, below 1", ge=0, lt=1)
-    K: Any = param("rad/s/(N m)^0.5", "capacity factor at nu (M_p = (omega_p / K)^2)", gt=0)
+    # plausible: a car's converter absorbs ~200 N m at ~2000 rpm (K ~ 15); trucks ~5, small ~60
+    K: Any = param(
+        "rad/s/(N m)^0.5", "capacity factor at nu (M_p = (omega_p / K)^2)", gt=0,
+        plausible=(1.0, 300.0),
+    )  # fmt: skip
     TR: Any = param("-", "torque ratio M_t / M_p at nu", gt=0)
     nu_r: Any = param(
         "-", "reverse flow: breakpoints of omega_p / omega_t, from 0, below 1", ge=0, lt=1
     )
-    K_r: Any = param("rad/s/(N m)^0.5", "reverse flow: capacity factor at nu_r", gt=0)
+    K_r: Any = param(
+        "rad/s/(N m)^0.5", "reverse flow: capacity factor at nu_r", gt=0, plausible=(1.0, 300.0)
+    )
     M_lockup: float = param("N m", "lock-up clutch capacity (0: none)", ge=0)
     gear_lu: float = param("-", "lowest gear with the lock-up clutch closed", ge=1)
     omega_lu0: float = param("rad/s", "turbine speed where the lock-up starts to close", ge=0)

@@ -9,7 +9,7 @@ params:
   L: 2.776
   EG: 0.0
   i_s: 15.0
-  mu: 1.0
+  mu_peak: 1.0
   k_mu: 0.85
   g: 9.81
   tau_e: 0.02
