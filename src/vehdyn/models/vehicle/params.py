@@ -47,7 +47,12 @@ class ChassisParams(ParamsBase):
     """
 
     m: float = param("kg", "sprung (chassis) mass", gt=0)
-    Theta: Any = param("kg m^2", "inertia tensor of the sprung mass about its CG, chassis axes")
+    # products of inertia are signed: the plausible range is symmetric (the tensor's positive
+    # definiteness is checked in _validate)
+    Theta: Any = param(
+        "kg m^2", "inertia tensor of the sprung mass about its CG, chassis axes",
+        plausible=(-1e6, 1e6),
+    )  # fmt: skip
     a1: float = param("m", "CG - front axle, longitudinal", gt=0)
     a2: float = param("m", "CG - rear axle, longitudinal", gt=0)
     y_cg: float = param("m", "lateral CG offset from the vehicle centre line (left +)")
