@@ -373,12 +373,7 @@ def write_report(
     """
     path = Path(path)
     check_writable_file(path, overwrite=overwrite)
-    page = report_html(res, **options)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".part")
-    tmp.write_text(page, encoding="utf-8")
-    tmp.replace(path)
-    return path
+    return _write_page(path, report_html(res, **options))
 
 
 _MANOEUVRE_CHANNELS = (
@@ -480,7 +475,11 @@ def write_manoeuvre_report(
     """Write :func:`manoeuvre_report_html` of ``result`` to ``path`` (``.html``)."""
     path = Path(path)
     check_writable_file(path, overwrite=overwrite)
-    page = manoeuvre_report_html(result, **options)
+    return _write_page(path, manoeuvre_report_html(result, **options))
+
+
+def _write_page(path: Path, page: str) -> Path:
+    """Write ``page`` to ``path`` through a ``.part`` file (never a half-written report)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".part")
     tmp.write_text(page, encoding="utf-8")
