@@ -35,7 +35,9 @@ def test_the_names_in_the_example_exist() -> None:
     code = example_code()
     outputs = set(model.output_layout.flat_names) | set(model.output_layout.names)
     states = set(model.states.names) | set(model.states.flat_names)
-    for name in re.findall(r'"((?:vehicle|abs|brakes|driveline|tcs|esc)\.[A-Za-z_]+(?:\[\w+\])?)"', code):
+    for name in re.findall(
+        r'"((?:vehicle|abs|brakes|driveline|tcs|esc)\.[A-Za-z_]+(?:\[\w+\])?)"', code
+    ):
         assert name in outputs or name in states, name
     assert "F_pedal" in model.inputs.names
     assert ch.chassis_model(esc=False).name == "vehicle_chassis_no_esc"
@@ -50,7 +52,7 @@ def test_the_names_in_the_example_exist() -> None:
 @pytest.mark.manual
 def test_the_example_runs_as_printed() -> None:
     ns: dict[str, object] = {}
-    exec(compile(example_code(), str(DOC), "exec"), ns)  # noqa: S102 - our own documentation
+    exec(compile(example_code(), str(DOC), "exec"), ns)  # our own documentation
     res = ns["res"]
     assert res.status == 1  # stopped by the event
     t_stop = float(res.event_time("vehicle.v below 0.1"))
