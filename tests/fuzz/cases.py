@@ -140,7 +140,9 @@ def _bad_value(rng: random.Random, old: Any, key: Any) -> Any:
     elif isinstance(old, bool):  # a flag: the other boolean is a valid value, not a bad one
         pool = [v for v in pool if not isinstance(v, bool)] + [1, 0.5]
     elif isinstance(old, list):
-        pool = [v for v in pool if v != []] + [[], ["a"], [True], 1e300]
+        # an empty list of an optional key (``plot: []``) means its default: not bad input
+        empty: list[Any] = [] if key in _OPTIONAL else [[]]
+        pool = [v for v in pool if v != []] + [*empty, ["a"], [True], 1e300]
     else:
         pool = [*pool, *_BAD_NUMBERS, [1, 2]]
     return copy.deepcopy(rng.choice(pool))
@@ -389,8 +391,9 @@ def _snapshot(root: Path) -> dict[str, bytes | None]:
     }
 
 
-class _TimeoutError(Exception):
-    pass
+class _TimeoutError(BaseException):
+    """The case's time limit: a ``BaseException`` so that the CLI's catch-all for bugs
+    (``except Exception`` -> "internal error", exit 1) does not report a runaway as a bug."""
 
 
 @contextlib.contextmanager

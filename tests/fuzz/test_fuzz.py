@@ -43,3 +43,27 @@ def test_mutated_cli_options_fail_cleanly(rng: random.Random) -> None:
     case = cli_case(rng)
     why = check(case)
     assert why is None, f"{case.describe()}: {why}"
+
+
+def test_an_empty_optional_list_is_not_drawn_as_bad_input() -> None:
+    # ``plot: []`` means the default channels (a valid file): drawn as "bad", case 91 of the
+    # profile became a full 10 s chassis run and a false failure
+    from tests.fuzz.cases import _bad_value
+
+    assert [] not in [_bad_value(random.Random(i), ["v_x"], "plot") for i in range(100)]
+    # for a required list an empty one stays a bad value
+    assert [] in [_bad_value(random.Random(i), [0.0, 1.0], "t") for i in range(100)]
+
+
+def test_a_case_over_its_time_limit_is_a_runaway_not_an_internal_error(monkeypatch) -> None:
+    # the alarm's exception must pass the CLI's catch-all for bugs (exit 1, "internal error")
+    import time
+
+    import vehdyn.cli.commands.list as list_command
+    from tests.fuzz import cases
+
+    monkeypatch.setattr(cases, "CASE_TIMEOUT_S", 1)
+    monkeypatch.setattr(list_command, "run", lambda args: time.sleep(1.5))
+    why = check(cases.Case("slow", ["list"]))
+    assert why is not None
+    assert why.startswith("runaway"), why
