@@ -1,8 +1,10 @@
 """``make fuzz``: many fuzz cases (default 10 000), counted by kind; writes docs/fuzz.md.
 
 Usage: ``python -m tests.fuzz.profile [N] [--write docs/fuzz.md] [--skip-new-options]``.
-Cases are ``random.Random(i)`` for ``i < N`` (reproducible); each failure is printed.
-``--skip-new-options`` leaves out the options added for issue 19 (to count the code before it).
+Cases are ``random.Random(i)`` for ``i < N`` (reproducible); each failure is printed, and a
+progress line every 500 cases.  ``--skip-new-options`` leaves out the options added for issue 19
+(to count the code before it).  Ctrl-C (SIGINT) ends the run after the current case and writes
+the counts so far, marked as interrupted (a long profile on a shared machine keeps its result).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import collections
 import datetime as dt
 import random
+import signal
 import subprocess
 import sys
 import tempfile
@@ -30,7 +33,15 @@ def main(argv: list[str]) -> int:
         run_case(Case("warm-up", ["list"]), Path(tmp))
     t0 = time.time()
     examples = []
+    stop: list[int] = []
+    old = signal.signal(signal.SIGINT, lambda signum, frame: stop.append(signum))
+    done = 0
     for i in range(n):
+        if stop:
+            break
+        if i and i % 500 == 0:
+            print(f"{i} cases, {sum(failed.values())} failed, {time.time() - t0:.0f} s", flush=True)
+        done = i + 1
         case = any_case(random.Random(i))
         if skip_new and case.new_option:
             continue
@@ -43,9 +54,11 @@ def main(argv: list[str]) -> int:
             if len(examples) < 20:
                 examples.append(f"{i}: {case.describe()}: {why}")
             print(f"{i}: {case.describe()}: {why}", flush=True)
+    signal.signal(signal.SIGINT, old)
     elapsed = time.time() - t0
     n_run, n_fail = sum(total.values()), sum(failed.values())
-    print(f"{n_fail} of {n_run} cases failed ({elapsed:.0f} s)")
+    cut = f" (interrupted after case {done - 1} of {n})" if stop else ""
+    print(f"{n_fail} of {n_run} cases failed ({elapsed:.0f} s){cut}")
     if write:
         commit = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=False
@@ -59,7 +72,7 @@ the offending key or option named, nothing written.  Cases: `tests/fuzz/cases.py
 runs 320 of them through hypothesis (derandomised), `make fuzz` runs
 `python -m tests.fuzz.profile 10000 --write docs/fuzz.md`.
 
-Last run: {dt.date.today().isoformat()}, commit {commit}, {n_run} cases in {elapsed:.0f} s:
+Last run: {dt.date.today().isoformat()}, commit {commit}, {n_run} cases in {elapsed:.0f} s{cut}:
 **{n_fail} failed**.
 
 | kind | cases | failed |
