@@ -141,7 +141,7 @@ def test_nested_errors_name_the_path() -> None:
 def test_presets_reference_presets() -> None:
     car = load_preset(PitchPlaneParams, "pitch_plane", "compact_car")
     tire = load_preset(TMeasyParams, "tire", "passenger_car_205_55R16")
-    assert float(car.tire1.v_N) == 0.5  # the one change
+    assert float(car.tire1.v_N) == 0.001  # the one change
     assert float(car.tire1.cz_N) == float(tire.cz_N)  # the rest from the tire preset
     assert float(car.tire2.FMx_N) == float(tire.FMx_N)
 

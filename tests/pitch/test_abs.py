@@ -151,8 +151,8 @@ def test_abs_never_locks(runs, mu):
     assert runs[mu, True][1]["locked_share"] == 0.0
 
 
-# measured 1.116 (dry), 1.042 (wet), 1.021 (ice) times v^2/(2 mu g); the limits: the issue's
-# 15 % on the dry road, 6 % on the others (about 2 % over the measured values)
+# measured 1.116 (dry), 1.040 (wet), 1.019 (ice) times v^2/(2 mu g) (with the tread states); the
+# limits: the issue's 15 % on the dry road, 6 % on the others (about 2 % over the measured values)
 STOP_LIMIT = {1.0: 1.15, 0.5: 1.06, 0.1: 1.06}
 
 
@@ -165,7 +165,7 @@ def test_abs_stopping_distance(runs, mu):
 @pytest.mark.parametrize("mu", MUS)
 def test_abs_slip_below_peak(runs, mu):
     """The mean brake slip of both axles stays on the stable side of the force peak (measured
-    -0.096 / -0.095 against -0.132 dry, -0.058 / -0.057 against -0.071 wet, -0.0143 / -0.0143
+    -0.094 / -0.093 against -0.132 dry, -0.058 / -0.056 against -0.071 wet, -0.0144 / -0.0142
     against -0.0149 on ice: there the margin is only 4 %)."""
     m = runs[mu, True][1]
     assert m["kappa_peak"] < m["kappa1_mean"] < 0
@@ -202,8 +202,9 @@ def test_brake_pitch_with_abs(runs):
 
 
 # Stopping distances of the hand-written closed loop this composition replaced (commit 04888c0,
-# `vehdyn.control.abs` before the block API): the composition evaluates the same arithmetic, so
-# the issue's 0.1 % is met with room (measured: equal to the last digit).
+# `vehdyn.control.abs` before the block API), on the plant of then (steady-state tires, v_N =
+# 0.5 m/s, regularised brakes, absolute friction): the composition reproduced them to the last
+# digit (issue 11's 0.1 %) before the plant changed.
 HAND_WRITTEN_X_STOP = {
     (1.0, True): 43.88239944597863,
     (0.5, True): 81.96596820279456,
@@ -212,22 +213,18 @@ HAND_WRITTEN_X_STOP = {
 }
 
 
-def test_composition_reproduces_the_hand_written_loop(runs):
+def test_plant_changes_keep_the_stopping_distances(runs):
+    """The stops of the hand-written loop (values above, at the first saved sample below
+    v_stop) after the plant's changes since: the relative friction convention (docs/conventions
+    .md; the peak coefficients MUS converted by ``tire.relative_friction``) moved them by
+    < 1e-13 and the located stop by < 6e-6; the stick-slip brake (same friction limit, a locked
+    wheel stands instead of creeping at 0.77 km/h) by +5.9e-5 (dry, ABS), +1.2e-6 (wet), -4e-8
+    (ice), +1.6e-5 (dry, no ABS); the tread states of the dynamic tire (force lag of a
+    relaxation length ~0.4-0.6 m, ~20 ms at 28 m/s) with v_N = 1 mm/s by +2.5e-4, -2.1e-3,
+    -1.4e-3, +1.7e-3 (measured; v_N = 0.5 m/s with the tread states: +5.4e-3, -7.4e-4,
+    +3.7e-3).  3e-3 allows that; the ABS's margins are checked on their own above."""
     for key, x_stop in HAND_WRITTEN_X_STOP.items():
-        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-3), key
-
-
-def test_relative_friction_convention_keeps_the_physics(runs):
-    """The pitch model's ``mu`` became relative to the tire's reference (docs/conventions.md);
-    the peak coefficients MUS converted by ``tire.relative_friction`` give the stopping distances
-    of the former absolute convention (the values above, measured before both changes, at the
-    first saved sample below v_stop).  Measured: the conversion alone moved them by < 1e-13 and
-    the located stop by < 6e-6 (before the brake change); the stick-slip brake (same friction
-    limit, 1 ms relaxation; a locked wheel stands instead of creeping at 0.77 km/h) moves them
-    by +5.9e-5 (dry, ABS), +1.2e-6 (wet), -4e-8 (ice), +1.6e-5 (dry, no ABS).  1e-4 allows
-    exactly that."""
-    for key, x_stop in HAND_WRITTEN_X_STOP.items():
-        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=1e-4), key
+        assert runs[key][1]["x_stop"] == pytest.approx(x_stop, rel=3e-3), key
         assert runs[key][1]["x_bound"] == pytest.approx(V0**2 / (2 * key[0] * 9.81), rel=1e-12)
 
 

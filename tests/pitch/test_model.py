@@ -18,6 +18,10 @@ from vehdyn.models import pitch_plane as pp
 def _kinematic_variant(car, kind):
     if kind == "none":
         return car
+    if kind == "grade":  # 20 % uphill, linear kinematics
+        return car.replace(
+            grade=0.2, kin1=pp.linear_kinematics(0.2, 0.5), kin2=pp.linear_kinematics(-0.3, -0.4)
+        )
     if kind == "linear":
         return car.replace(
             kin1=pp.linear_kinematics(0.2, 0.5), kin2=pp.linear_kinematics(-0.3, -0.4)
@@ -37,13 +41,14 @@ def _random_state(rng):
     zs[4] += 66.0
     zs[6] += 66.0
     z_B = rng.normal(size=2) * 2e-3  # brake deflections (c z_B ~ 400 N m: near the limits)
-    return jnp.asarray(np.concatenate([q, zs, z_B]))
+    x_e = rng.normal(size=2) * 3e-3  # tread deflections (c_x x_e ~ 570 N per tire)
+    return jnp.asarray(np.concatenate([q, zs, z_B, x_e]))
 
 
 @jax.jit
 def _both(x, u, p):
     q, zs = x[:7], x[7:14]
-    f = pp.forces(q, zs, u, p, x[14:])
+    f = pp.forces(q, zs, u, p, x[14:16], x[16:18])
     M_asm, Q_asm = assemble(pp.bodies(p, f["kin"], f, zs))
     M_cf = pp.mass_matrix(p, f["kin"])
     Q_cf = pp.generalized_forces(p, f, zs)
@@ -52,7 +57,7 @@ def _both(x, u, p):
     return M_asm, Q_asm, M_cf, Q_cf, zdot, zdot_cf, f
 
 
-@pytest.mark.parametrize("kind", ["none", "linear", "table"])
+@pytest.mark.parametrize("kind", ["none", "linear", "table", "grade"])
 def test_assembler_reproduces_tables(car, kind):
     """General assembler on the bodies of tables 3.1/3.2 == closed-form M (3.45), Q (3.46),
     and the reduced 5x5 solve of the model == M^-1 Q of the full 7x7 system."""
@@ -84,7 +89,7 @@ def test_generalized_forces_equal_eqs_3_50_to_3_52(car):
     mG = 1200.0 + m1 + m2
     a1, a2, h = 1.2, 1.4, 0.25 + 0.30
     x1, b1, x2, b2 = 0.2, 0.5, -0.3, -0.4
-    F = {k: float(v) for k, v in f.items() if k not in ("kin", "dz_B")}
+    F = {k: float(v) for k, v in f.items() if k not in ("kin", "dz_B", "dx_e")}
     ref = [
         F["F_x1"] + F["F_x2"],
         F["F_z1"] + F["F_z2"] - mG * g,
@@ -95,6 +100,20 @@ def test_generalized_forces_equal_eqs_3_50_to_3_52(car):
         F["M_A2"] - F["T_B2"] - 0.3 * F["F_x2"],
     ]
     np.testing.assert_allclose(Q, ref, rtol=1e-12, atol=1e-8)
+    # on a grade: Eq. (3.7), the gravity of every body along (-m g sin) and normal to the road
+    # (-m g cos); the pitch equation is unchanged about the chassis centre of gravity apart
+    # from the wheels' along-road weight acting at the wheel centres (lever h_R)
+    pg = p.replace(grade=0.2)
+    *_, Qg, _, _, fg = _both(x, u, pg)
+    sa, ca = 0.2 / np.hypot(1.0, 0.2), 1.0 / np.hypot(1.0, 0.2)
+    Fg = {k: float(v) for k, v in fg.items() if k not in ("kin", "dz_B", "dx_e")}
+    np.testing.assert_allclose(Qg[0], Fg["F_x1"] + Fg["F_x2"] - mG * g * sa, rtol=1e-12)
+    np.testing.assert_allclose(Qg[1], Fg["F_z1"] + Fg["F_z2"] - mG * g * ca, rtol=1e-12)
+    beta_ref = (
+        -a1 * Fg["F_z1"] + a2 * Fg["F_z2"] - h * (Fg["F_x1"] + Fg["F_x2"])
+        + (a1 * m1 - a2 * m2) * g * ca + 0.25 * (m1 + m2) * g * sa
+    )  # fmt: skip
+    np.testing.assert_allclose(Qg[2], beta_ref, rtol=1e-12, atol=1e-8)
 
 
 def test_partial_velocities_by_autodiff_equal_tables(car):
@@ -228,37 +247,3 @@ def test_friction_same_as_tire_module(car):
             np.testing.assert_allclose(
                 pp.longitudinal_force(s, Fz, mu, tp), ref, rtol=1e-12, atol=1e-9
             )
-
-
-def test_held_brake_holds_its_wheel(car, car_eq):
-    """Issue 19's case: the car at rest held with 3000 N m of front brake torque and pushed by
-    1667 N (500 N m of rear drive torque at R = 0.3 m).  The stick-slip brake holds the front
-    wheels on their wheel bodies (no creep of the brake: the former tanh(phid / 1 rad/s) law let
-    a held wheel turn at ~0.4 rad/s under this load), and releases without a jerk.  The car
-    itself still creeps on its steady-state tires (slip regularised with v_N = 0.5 m/s in this
-    preset: a locked tire acts as a damper at standstill; measured 2.9 m in 60 s) -- holding a
-    parked car needs the tire's tread dynamics, which this model leaves out (docs/pitch.md)."""
-    import vehdyn
-    from vehdyn.analysis.pitch import rolling_state
-
-    x0 = rolling_state(car, 0.0, car_eq)
-    t = np.array([0.0, 1.0, 20.0, 20.5, 22.0])
-    u = {
-        "M_A1": 0.0,
-        "M_A2": (t, np.array([0.0, 500.0, 500.0, 500.0, 500.0])),
-        "M_B1": (t, np.array([3000.0, 3000.0, 3000.0, 0.0, 0.0])),
-        "M_B2": 0.0,
-    }
-    # dt = 0.2 ms: the preset's step for standstill (its provenance: RK4 stable down to v = 0)
-    res = vehdyn.simulate(pp.MODEL, car, x0, u, t_end=22.0, dt=2e-4, save_every=500)
-    assert res.success
-    tt = np.asarray(res.t)
-    held = (tt >= 2.0) & (tt <= 20.0)
-    w1 = float(car.R) * np.asarray(res["phid_R1"])
-    # the wheel stands on its wheel body: < 0.1 mm/s (the brake contact's deflection is static)
-    assert np.max(np.abs(w1[held])) < 1e-4, np.max(np.abs(w1[held]))
-    # torque within the limit while holding, released afterwards; no jerk (the push alone gives
-    # 1667 N / 1320 kg ~ 1.3 m/s^2)
-    assert np.max(np.abs(np.asarray(res["T_B1"])[held])) <= 3000.0 * (1 + 1e-9)
-    assert np.max(np.abs(np.asarray(res["a_x"]))) < 2.0
-    assert float(np.asarray(res["xd_A"])[-1]) > 0.5  # rolling off after the release

@@ -238,7 +238,7 @@ def test_straight_braking_matches_pitch_plane_model():
         Theta_R1=2 * float(ax.Theta_w), m_RK2=m_u, Theta_RK2=0.0, m_R2=m_u,
         Theta_R2=2 * float(ax.Theta_w), a1=float(c.a1), a2=float(c.a2), h_R=float(c.h_cg) - r_w,
         R=r_w, c_A1=2 * k, d_A1=2 * d, c_A2=2 * k, d_A2=2 * d, F_F1_0=0.0, F_F2_0=0.0,
-        kin1=kin, kin2=kin, tire1=tp, tire2=tp, n_tires=2.0, mu=1.0, g=float(data.g),
+        kin1=kin, kin2=kin, tire1=tp, tire2=tp, n_tires=2.0, mu=1.0, g=float(data.g), grade=0.0,
         brake=FrictionContact(c=2 * float(ax.brake.c), d=2 * float(ax.brake.d), w=0.05,
                               tau=float(ax.brake.tau)),  # the vehicle's two brakes of an axle
     )  # fmt: skip

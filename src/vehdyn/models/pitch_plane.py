@@ -36,9 +36,26 @@ Forces (last columns of tables 3.1, 3.2):
   car does not roll (the former law ``M_Bi tanh(phid_Ri / omega_B)`` crept at about
   ``omega_B``: ~1 km/h at 1 rad/s);
 * tire forces at the contact point, a distance ``R`` below the wheel centre, from the TMeasy
-  tire of :mod:`vehdyn.tire`: ``F_xi`` from the longitudinal characteristic (Fig. 2.7, see
-  :func:`longitudinal_force`), ``F_zi`` from the tire deflection (Eqs. (2.34)-(2.39)); each axle
-  carries ``n_tires`` equal tires.
+  tire of :mod:`vehdyn.tire`: ``F_zi`` from the tire deflection (Eqs. (2.34)-(2.39)) and
+  ``F_xi`` from the dynamic tire of :func:`vehdyn.tire.dynamic_forces` (the one the 3-D vehicle
+  uses): the contact patch is tied to the rim by the longitudinal spring-damper ``c_x``,
+  ``d_x`` of the tire data, its deflection ``x_ei`` is a state (``x_e1``, ``x_e2``, per tire),
+  and ``F_xi = c_x x_ei + d_x xd_ei`` with ``xd_ei = (F_xi^S - c_x x_ei) / (d_x + G_xi / v_Ti)``,
+  where ``F_xi^S`` is the steady-state force of the longitudinal characteristic (Fig. 2.7, see
+  :func:`longitudinal_force`), ``G_xi = F_xi^S / s_i`` its global slope and ``v_Ti = R |Omega_i|
+  + v_N`` the transport velocity of the slip (2.51).  The notes name these dynamic tire forces
+  (section 5.5.1: TMeasy in VeDynA, "calculated dynamically with respect to the tire
+  deformation") but print no equations for them; the law is the tread-particle picture of Eqs.
+  (2.40)-(2.46) with the patch as one particle, derived in :mod:`vehdyn.tire.dynamics`.  In steady state ``F_xi = F_xi^S`` (the former steady-state tire
+  exactly); at standstill the patch sticks and the tire is a spring ``c_x``: a braked car on a
+  grade creeps only with ``v_N F_x / G_x`` (0.7 mm in 60 s on a 20 % grade at ``v_N`` = 1 mm/s, which the
+  bounded stiffness of the patch spring allows with explicit steps of 1 ms), where the
+  steady-state tire acted as a damper ``G_x / v_N`` at rest and let a held car creep at
+  ``v_N F_x / G_x`` with the ``v_N`` of 0.5 m/s its explicit step needed (2.9 m in 60 s under
+  the 1667 N push of issue 19); each axle carries ``n_tires`` equal tires.
+* gravity on a road of constant grade ``tan(alpha)`` (parameter ``grade``, section 3.1.2,
+  Eq. (3.7)): ``-m g sin(alpha)`` along the road and ``-m g cos(alpha)`` normal to it on every
+  body, in the road-fixed frame of the coordinates (``x`` along the road, ``z`` normal to it).
 
 Vertical positions: ``z_A`` is the vertical displacement of the chassis centre of gravity from the
 position in which the tires just touch the flat road with ``z_i = 0``, ``beta_A = 0``; the tire
@@ -52,7 +69,7 @@ wheel-centre velocity ``v_xi`` from table 3.1 and the absolute wheel angular vel
 ``Omega_i = betad_A + beta_i' zd_i + phid_Ri`` from Eqs. (3.41), (3.42).
 
 Left out: the lateral and roll motions (roll plane and full vehicle models), aerodynamic forces,
-rolling resistance, road profiles (flat road with friction ``mu``), tire lag.
+rolling resistance, road profiles (a plane road of friction ``mu`` and grade ``grade``).
 """
 
 from __future__ import annotations
@@ -82,8 +99,11 @@ __all__ = [
     "bodies",
     "dynamics",
     "dynamics_closed_form",
+    "gravity",
     "linear_kinematics",
     "longitudinal_force",
+    "rhs",
+    "rhs_closed_form",
     "static_loads",
     "static_preloads",
 ]
@@ -185,6 +205,14 @@ def linear_kinematics(dx_dz: float, dbeta_dz: float, travel: float = 0.2) -> Sus
 
 
 # --------------------------------------------------------------------------- tire
+def _check_regularised(tp: tire.TMeasyParams) -> None:
+    if tp.low_speed != "regularised":  # a static option: refused, not ignored
+        raise ParameterError(
+            f"PitchPlaneParams: tire low_speed = {tp.low_speed!r}: the pitch model's tire takes "
+            "'regularised' (the Coulomb blend is an option of vehdyn.tire.wheel_forces)"
+        )
+
+
 def longitudinal_force(s_x: Any, F_z: Any, mu: Any, tp: tire.TMeasyParams) -> Any:
     """Longitudinal TMeasy force ``F_x(s_x)`` [N] of one tire on a road of friction ``mu``.
 
@@ -194,11 +222,7 @@ def longitudinal_force(s_x: Any, F_z: Any, mu: Any, tp: tire.TMeasyParams) -> An
     road of the tire data, and the peak coefficient of the notes' bound ``v^2 / (2 mu g)`` is
     :func:`vehdyn.tire.peak_friction` ``(tp, mu) = mu FMx_N / Fz_N``.
     """
-    if tp.low_speed != "regularised":  # a static option: refused, not ignored
-        raise ParameterError(
-            f"PitchPlaneParams: tire low_speed = {tp.low_speed!r}: the pitch model's tire takes "
-            "'regularised' (the Coulomb blend is an option of vehdyn.tire.wheel_forces)"
-        )
+    _check_regularised(tp)
     c = tire.characteristics_at(F_z, tp, mu)
     return tire.characteristic(s_x, c.dF0x, c.sMx, c.FMx, c.sSx, c.FSx, transition=tp.transition)
 
@@ -247,10 +271,22 @@ class PitchPlaneParams(ParamsBase):
         "", "stick-slip law of the brake contacts (per axle: both wheels' brakes together)"
     )
     g: float = param("m/s^2", "gravity (the notes use 9.81)", gt=0)
+    grade: float = param(
+        "-",
+        "road grade tan(alpha), section 3.1.2 (0.2 = 20 % uphill in +x; 0 = the flat road)",
+        plausible=(-1.0, 1.0),
+    )
+
+
+def gravity(p: PitchPlaneParams) -> tuple[Any, Any]:
+    """``(g sin(alpha), g cos(alpha))`` [m/s^2]: gravity along (pointing downhill, -x) and
+    normal to the road of grade ``tan(alpha) = p.grade`` (section 3.1.2, Eq. (3.7))."""
+    c = 1.0 / jnp.sqrt(1.0 + jnp.asarray(p.grade, dtype=float) ** 2)
+    return p.g * p.grade * c, p.g * c
 
 
 def static_loads(p: PitchPlaneParams) -> dict[str, Any]:
-    """Static spring forces and wheel loads, Eq. (3.54), with (3.48).
+    """Static spring forces and wheel loads on the flat road, Eq. (3.54), with (3.48).
 
     ``F_F1 = a2/(a1+a2) m_A g``, ``F_F2 = a1/(a1+a2) m_A g``, ``F_z1 = m_1 g + F_F1``,
     ``F_z2 = m_2 g + F_F2`` (the notes write ``a``, ``b`` for ``a1``, ``a2`` there).
@@ -294,6 +330,8 @@ STATES = SignalLayout.of(
     ("phid_R2", "rad/s", "rear wheel speed relative to its wheel body"),
     ("z_B1", "rad", "front brake contact deflection (stick-slip, vehdyn.elements.friction)"),
     ("z_B2", "rad", "rear brake contact deflection"),
+    ("x_e1", "m", "front tire tread (contact patch) longitudinal deflection, per tire"),
+    ("x_e2", "m", "rear tire tread longitudinal deflection, per tire"),
 )
 INPUTS = SignalLayout.of(
     "PitchPlaneInput",
@@ -321,6 +359,8 @@ OUTPUTS = SignalLayout.of(
     ("v_w2", "m/s", "rear wheel-speed sensor: R phid_R2"),
     ("a_w1", "m/s^2", "front wheel circumferential acceleration R dphid_R1/dt"),
     ("a_w2", "m/s^2", "rear wheel circumferential acceleration R dphid_R2/dt"),
+    ("F_xS1", "N", "front steady-state tire force F_x^S(s_1) (axle; F_x1 lags it)"),
+    ("F_xS2", "N", "rear steady-state tire force F_x^S(s_2) (axle)"),
 )
 
 
@@ -332,6 +372,10 @@ def _split(x: Any) -> tuple[Any, Any]:
 
 def _brake_deflections(x: Any) -> Any:
     return x[14:16]
+
+
+def _tread_deflections(x: Any) -> Any:
+    return x[16:18]
 
 
 def wheel_kinematics(q: Any, zs: Any, p: PitchPlaneParams) -> dict[str, Any]:
@@ -356,9 +400,12 @@ def wheel_kinematics(q: Any, zs: Any, p: PitchPlaneParams) -> dict[str, Any]:
     }  # fmt: skip
 
 
-def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams, z_B: Any = None) -> dict[str, Any]:
+def forces(
+    q: Any, zs: Any, u: Any, p: PitchPlaneParams, z_B: Any = None, x_e: Any = None
+) -> dict[str, Any]:
     """Applied forces of tables 3.1, 3.2 at state ``(q, z)``, brake deflections ``z_B`` (2,)
-    [rad] (None: unloaded brakes) and input ``u``; ``dz_B`` is the deflections' rate."""
+    [rad], tread deflections ``x_e`` (2,) [m] (None: unloaded brakes, undeflected treads) and
+    input ``u``; ``dz_B`` and ``dx_e`` are the deflections' rates."""
     k = wheel_kinematics(q, zs, p)
     s = dict(zip(POSITIONS, q, strict=True))
     v = dict(zip(SPEEDS, zs, strict=True))
@@ -370,7 +417,14 @@ def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams, z_B: Any = None) -> dic
     pair = lambda key: jnp.stack([k[key + "1"], k[key + "2"]])  # noqa: E731
     F_z = n * tire.wheel_load(pair("dz"), pair("dzd"), tp)
     s_x = tire.slips(pair("vx"), 0.0, pair("Om"), p.R, tp)[0]
-    F_x = n * longitudinal_force(s_x, F_z / n, p.mu, tp)
+    # dynamic tire (tread deflection x_e per tire), the vehicle's law at pure longitudinal slip:
+    # its steady force is that of longitudinal_force (the combined characteristic at s_y = 0,
+    # equal to rounding; tests/pitch/test_model.py)
+    _check_regularised(p.tire1)
+    _check_regularised(p.tire2)
+    xe = jnp.zeros(2) if x_e is None else x_e
+    dyn = tire.dynamic_forces(xe, 0.0 * xe, s_x, 0.0 * s_x, pair("Om"), p.R, F_z / n, tp, p.mu)
+    F_x = n * dyn.F_x
     F_z1, F_z2, s1, s2, F_x1, F_x2 = F_z[0], F_z[1], s_x[0], s_x[1], F_x[0], F_x[1]
     F_F = (
         jnp.stack([p.F_F1_0, p.F_F2_0])
@@ -387,7 +441,8 @@ def forces(q: Any, zs: Any, u: Any, p: PitchPlaneParams, z_B: Any = None) -> dic
     return {
         "F_x1": F_x1, "F_x2": F_x2, "F_z1": F_z1, "F_z2": F_z2, "F_F1": F_F1, "F_F2": F_F2,
         "T_B1": T_B1, "T_B2": T_B2, "M_A1": inp.M_A1, "M_A2": inp.M_A2, "s_1": s1, "s_2": s2,
-        "Omega_1": k["Om1"], "Omega_2": k["Om2"], "kin": k, "dz_B": dz_B,
+        "Omega_1": k["Om1"], "Omega_2": k["Om2"], "kin": k, "dz_B": dz_B, "dx_e": dyn.dx_e,
+        "F_xS1": n * dyn.steady.F_x[0], "F_xS2": n * dyn.steady.F_x[1],
     }  # fmt: skip
 
 
@@ -397,7 +452,7 @@ def bodies(p: PitchPlaneParams, k: dict[str, Any], f: dict[str, Any], zs: Any) -
     ``k`` from :func:`wheel_kinematics` (slopes of the kinematics), ``f`` a mapping with the
     forces ``F_x1, F_x2, F_z1, F_z2, F_F1, F_F2``, the torques ``M_A1, M_A2, T_B1, T_B2``.
     """
-    g = p.g
+    gx, g = gravity(p)
     zero = jnp.zeros(7)
 
     def row(**entries: Any) -> Any:
@@ -444,17 +499,19 @@ def bodies(p: PitchPlaneParams, k: dict[str, Any], f: dict[str, Any], zs: Any) -
     F_F1, F_F2 = f["F_F1"], f["F_F2"]
     return [
         body("chassis", mass=p.m_A, inertia=inertia(p.Theta_A), J_v=Jv_A, J_w=Jw_A,
-             force=vec(z=F_F1 + F_F2 - p.m_A * g),
+             force=vec(x=-p.m_A * gx, z=F_F1 + F_F2 - p.m_A * g),
              torque=vec(y=-f["M_A1"] - f["M_A2"] - p.a1 * F_F1 + p.a2 * F_F2)),
         body("wheel body front", mass=p.m_RK1, inertia=inertia(p.Theta_RK1), J_v=Jv1, J_w=Jw_RK1,
-             force=vec(z=-F_F1 - p.m_RK1 * g), torque=vec(y=f["T_B1"]), a_rem=ar1, alpha_rem=al1),
+             force=vec(x=-p.m_RK1 * gx, z=-F_F1 - p.m_RK1 * g), torque=vec(y=f["T_B1"]),
+             a_rem=ar1, alpha_rem=al1),
         body("wheel front", mass=p.m_R1, inertia=inertia(p.Theta_R1), J_v=Jv1, J_w=Jw_R1,
-             force=vec(x=f["F_x1"], z=f["F_z1"] - p.m_R1 * g),
+             force=vec(x=f["F_x1"] - p.m_R1 * gx, z=f["F_z1"] - p.m_R1 * g),
              torque=vec(y=f["M_A1"] - f["T_B1"] - p.R * f["F_x1"]), a_rem=ar1, alpha_rem=al1),
         body("wheel body rear", mass=p.m_RK2, inertia=inertia(p.Theta_RK2), J_v=Jv2, J_w=Jw_RK2,
-             force=vec(z=-F_F2 - p.m_RK2 * g), torque=vec(y=f["T_B2"]), a_rem=ar2, alpha_rem=al2),
+             force=vec(x=-p.m_RK2 * gx, z=-F_F2 - p.m_RK2 * g), torque=vec(y=f["T_B2"]),
+             a_rem=ar2, alpha_rem=al2),
         body("wheel rear", mass=p.m_R2, inertia=inertia(p.Theta_R2), J_v=Jv2, J_w=Jw_R2,
-             force=vec(x=f["F_x2"], z=f["F_z2"] - p.m_R2 * g),
+             force=vec(x=f["F_x2"] - p.m_R2 * gx, z=f["F_z2"] - p.m_R2 * g),
              torque=vec(y=f["M_A2"] - f["T_B2"] - p.R * f["F_x2"]), a_rem=ar2, alpha_rem=al2),
     ]  # fmt: skip
 
@@ -496,20 +553,20 @@ def generalized_forces(p: PitchPlaneParams, f: dict[str, Any], zs: Any) -> Any:
     """Generalised forces of Eq. (3.46) in closed form (Eqs. (3.50)-(3.52) plus the remainder terms
     ``x_i'' zd_i^2``, ``beta_i'' zd_i^2`` of curved kinematics)."""
     k = f["kin"]
-    g = p.g
+    gx, g = gravity(p)
     m1, m2 = p.m_RK1 + p.m_R1, p.m_RK2 + p.m_R2
     T1, T2 = p.Theta_RK1 + p.Theta_R1, p.Theta_RK2 + p.Theta_R2
     zd1, zd2 = zs[3], zs[5]
     al1, al2 = k["ddb1"] * zd1**2, k["ddb2"] * zd2**2
-    X1 = f["F_x1"] - m1 * k["ddx1"] * zd1**2
-    X2 = f["F_x2"] - m2 * k["ddx2"] * zd2**2
+    X1 = f["F_x1"] - m1 * k["ddx1"] * zd1**2 - m1 * gx
+    X2 = f["F_x2"] - m2 * k["ddx2"] * zd2**2 - m2 * gx
     Z1 = f["F_z1"] - f["F_F1"] - m1 * g
     Z2 = f["F_z2"] - f["F_F2"] - m2 * g
     W1 = f["M_A1"] - f["T_B1"] - p.R * f["F_x1"] - p.Theta_R1 * al1  # wheel spin
     W2 = f["M_A2"] - f["T_B2"] - p.R * f["F_x2"] - p.Theta_R2 * al2
     C1 = f["M_A1"] - p.R * f["F_x1"] - T1 * al1  # wheel body + wheel about y
     C2 = f["M_A2"] - p.R * f["F_x2"] - T2 * al2
-    Qx = X1 + X2
+    Qx = X1 + X2 - p.m_A * gx
     Qz = f["F_z1"] + f["F_z2"] - (p.m_A + m1 + m2) * g
     Qb = (
         -f["M_A1"] - f["M_A2"] - p.a1 * f["F_F1"] + p.a2 * f["F_F2"]
@@ -532,9 +589,9 @@ def dynamics_closed_form(x: Any, u: Any, p: PitchPlaneParams) -> tuple[Any, dict
     general assembler).
     """
     q, zs = _split(x)
-    f = forces(q, zs, u, p, _brake_deflections(x))
+    f = forces(q, zs, u, p, _brake_deflections(x), _tread_deflections(x))
     k = f["kin"]
-    g = p.g
+    gx, g = gravity(p)
     m1, m2 = p.m_RK1 + p.m_R1, p.m_RK2 + p.m_R2
     x1, b1, x2, b2 = k["dx1"], k["db1"], k["dx2"], k["db2"]
     hR, a1, a2 = p.h_R, p.a1, p.a2
@@ -556,14 +613,14 @@ def dynamics_closed_form(x: Any, u: Any, p: PitchPlaneParams) -> tuple[Any, dict
     ]
     zd1, zd2 = zs[3], zs[5]
     al1, al2 = k["ddb1"] * zd1**2, k["ddb2"] * zd2**2
-    X1 = f["F_x1"] - m1 * k["ddx1"] * zd1**2
-    X2 = f["F_x2"] - m2 * k["ddx2"] * zd2**2
+    X1 = f["F_x1"] - m1 * k["ddx1"] * zd1**2 - m1 * gx  # gravity along the road, Eq. (3.7)
+    X2 = f["F_x2"] - m2 * k["ddx2"] * zd2**2 - m2 * gx
     Z1 = f["F_z1"] - f["F_F1"] - m1 * g
     Z2 = f["F_z2"] - f["F_F2"] - m2 * g
     B1 = f["T_B1"] - S1 * al1  # brake torque on the wheel body
     B2 = f["T_B2"] - S2 * al2
     Q5 = [
-        X1 + X2,
+        X1 + X2 - p.m_A * gx,
         f["F_z1"] + f["F_z2"] - mG * g,
         -f["M_A1"] - f["M_A2"] - a1 * f["F_F1"] + a2 * f["F_F2"]
         - hR * (X1 + X2) - a1 * Z1 + a2 * Z2 + B1 + B2,
@@ -591,7 +648,7 @@ def dynamics(x: Any, u: Any, p: PitchPlaneParams) -> tuple[Any, dict[str, Any]]:
     to 1e-10 in the tests).
     """
     q, zs = _split(x)
-    f = forces(q, zs, u, p, _brake_deflections(x))
+    f = forces(q, zs, u, p, _brake_deflections(x), _tread_deflections(x))
     return generalized_accelerations(bodies(p, f["kin"], f, zs)), f
 
 
@@ -603,10 +660,20 @@ def kinematic_rates(x: Any) -> Any:
     return x[7:14]
 
 
+def _derivative(x: Any, zdot: Any, f: dict[str, Any]) -> Any:
+    return jnp.concatenate([kinematic_rates(x), zdot, f["dz_B"], f["dx_e"]])
+
+
 def rhs(t: Any, x: Any, u: Any, p: PitchPlaneParams) -> Any:
-    """State derivative ``[dq/dt, dz/dt, dz_B/dt] = [z, M^-1 Q, brake rates]``."""
-    zdot, f = dynamics(x, u, p)
-    return jnp.concatenate([kinematic_rates(x), zdot, f["dz_B"]])
+    """State derivative ``[dq/dt, dz/dt, dz_B/dt, dx_e/dt] = [z, M^-1 Q, brake rates, tread
+    deflection rates]`` (the assembled :func:`dynamics`)."""
+    return _derivative(x, *dynamics(x, u, p))
+
+
+def rhs_closed_form(t: Any, x: Any, u: Any, p: PitchPlaneParams) -> Any:
+    """:func:`rhs` with the hand-derived :func:`dynamics_closed_form` (the test oracle and the
+    speed reference of the assembled path, ``benchmarks/bench_pitch.py``)."""
+    return _derivative(x, *dynamics_closed_form(x, u, p))
 
 
 def outputs(t: Any, x: Any, u: Any, p: PitchPlaneParams) -> dict[str, Any]:

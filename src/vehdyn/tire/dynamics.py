@@ -1,4 +1,10 @@
-"""Dynamic tire forces from the tire deflection (TMeasy as in VeDynA, notes section 5.5).
+"""Dynamic tire forces from the tire deflection (TMeasy as in VeDynA, notes section 5.5.1).
+
+Section 5.5.1 only names them ("the tire forces are calculated dynamically with respect to the
+tire deformation"); the notes print no equations for them (chapter 2 ends with the steady
+characteristics, section 2.8).  The law below is the tread-particle picture of Eqs.
+(2.40)-(2.46) with the contact patch as one deflected particle and the slip of Eq. (2.51), the
+first-order tire dynamics of Rill's later TMeasy.
 
 The tread base of the contact patch is connected to the rim by a longitudinal and a lateral
 spring-damper (``c_x``, ``d_x``; ``c_y``, ``d_y``).  Its deflections ``x_e``, ``y_e`` are states.
