@@ -28,8 +28,12 @@ from typing import Any
 
 import yaml
 
-#: seconds a case may take before it counts as runaway work
+#: CPU seconds (of this process, all threads) a case may take before it counts as runaway work:
+#: CPU time, not wall time, so that a niced profile on a loaded machine (2 cores, load 10: a few
+#: per cent of a core) does not count starved cases as runaways (4 of 200 did at 30 s wall)
 CASE_TIMEOUT_S = 30
+#: wall-clock backstop, a multiple of the CPU limit (a case that waits without using CPU)
+WALL_FACTOR = 20
 
 
 @dataclass
@@ -398,16 +402,22 @@ class _TimeoutError(BaseException):
 
 @contextlib.contextmanager
 def _alarm(seconds: int) -> Iterator[None]:
+    """Raise :class:`_TimeoutError` after ``seconds`` of CPU time (``ITIMER_PROF``: user +
+    system time of the process) or ``WALL_FACTOR * seconds`` of wall time, whichever first."""
+
     def handler(signum: int, frame: Any) -> None:
         raise _TimeoutError
 
-    old = signal.signal(signal.SIGALRM, handler)
-    signal.alarm(seconds)
+    old = {s: signal.signal(s, handler) for s in (signal.SIGPROF, signal.SIGALRM)}
+    signal.setitimer(signal.ITIMER_PROF, seconds)
+    signal.setitimer(signal.ITIMER_REAL, WALL_FACTOR * seconds)
     try:
         yield
     finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
+        signal.setitimer(signal.ITIMER_PROF, 0)
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        for s, h in old.items():
+            signal.signal(s, h)
 
 
 _WARM: list[bool] = []
@@ -487,7 +497,7 @@ def check(case: Case) -> str | None:
         after = _snapshot(work)
     lines = [ln for ln in err.splitlines() if ln.strip()]
     if rc is None:
-        return f"runaway (> {CASE_TIMEOUT_S} s)"
+        return f"runaway (> {CASE_TIMEOUT_S} s CPU)"
     if "Traceback" in err or rc == -1:
         last = lines[-1] if lines else ""
         return f"traceback: {last[:160]}"

@@ -55,15 +55,41 @@ def test_an_empty_optional_list_is_not_drawn_as_bad_input() -> None:
     assert [] in [_bad_value(random.Random(i), [0.0, 1.0], "t") for i in range(100)]
 
 
+def _busy(seconds: float) -> None:
+    import time
+
+    t0 = time.process_time()
+    while time.process_time() - t0 < seconds:
+        pass
+
+
 def test_a_case_over_its_time_limit_is_a_runaway_not_an_internal_error(monkeypatch) -> None:
-    # the alarm's exception must pass the CLI's catch-all for bugs (exit 1, "internal error")
+    # the alarm's exception must pass the CLI's catch-all for bugs (exit 1, "internal error");
+    # the limit is CPU time: 1.5 s of work over a limit of 1 s
+    import vehdyn.cli.commands.list as list_command
+    from tests.fuzz import cases
+
+    monkeypatch.setattr(cases, "CASE_TIMEOUT_S", 1)
+    monkeypatch.setattr(list_command, "run", lambda args: _busy(1.5))
+    why = check(cases.Case("slow", ["list"]))
+    assert why is not None
+    assert why.startswith("runaway"), why
+
+
+def test_the_time_limit_is_cpu_time_with_a_wall_clock_backstop(monkeypatch) -> None:
+    # a starved case (waiting, no CPU used) is no runaway below WALL_FACTOR x the limit ...
     import time
 
     import vehdyn.cli.commands.list as list_command
     from tests.fuzz import cases
 
     monkeypatch.setattr(cases, "CASE_TIMEOUT_S", 1)
+    monkeypatch.setattr(cases, "WALL_FACTOR", 3)
     monkeypatch.setattr(list_command, "run", lambda args: time.sleep(1.5))
-    why = check(cases.Case("slow", ["list"]))
+    why = check(cases.Case("idle", ["list"]))
+    assert why is None or not why.startswith("runaway"), why
+    # ... and one beyond it is
+    monkeypatch.setattr(list_command, "run", lambda args: time.sleep(3.5))
+    why = check(cases.Case("stuck", ["list"]))
     assert why is not None
     assert why.startswith("runaway"), why
