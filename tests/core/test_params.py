@@ -129,3 +129,21 @@ def test_stack_and_vary_validate_every_variant() -> None:
 def test_array_fields_validated_elementwise() -> None:
     with pytest.raises(ParameterError, match=r"OscParams.c\[1\] = -1 \[N/m\]"):
         OscParams(m=1.0, c=np.array([1.0, -1.0]), d=0.0)
+
+
+def test_check_choice_names_the_option_and_refuses_any_other_value() -> None:
+    from vehdyn.core.errors import ConfigError
+    from vehdyn.core.params import check_choice
+
+    check_choice("X.mode", "a", ("a", "b"))  # an allowed value: no error
+    for bad in ("c", True, 1, None, ["a"], np.array(["a", "b"]), "a\x1b"):
+        with pytest.raises(ParameterError, match=r"^X\.mode = .*: expected one of a, b$") as info:
+            check_choice("X.mode", bad, ("a", "b"))
+        assert "\x1b" not in str(info.value)  # control characters escaped
+    # a value matches only its own type: True is not the allowed 1, 1.0 not the allowed 1
+    check_choice("n", 1, (1, 2))
+    for bad in (True, 1.0):
+        with pytest.raises(ParameterError, match=r"^n = .*: expected one of 1, 2$"):
+            check_choice("n", bad, (1, 2))
+    with pytest.raises(ConfigError, match=r"^--x = 'z': expected one of a$"):
+        check_choice("--x", "z", ("a",), error=ConfigError)

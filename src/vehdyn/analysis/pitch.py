@@ -27,6 +27,7 @@ import numpy as np
 
 from vehdyn import tire
 from vehdyn.core.errors import ParameterError, SimulationError
+from vehdyn.core.params import check_choice
 from vehdyn.models import pitch_plane as pp
 
 __all__ = [
@@ -254,8 +255,7 @@ def pitch_pole(
     a1 + a2``; ``x_P`` from the chassis centre of gravity (forward positive), ``h_P`` above the
     road.  Parallel paths (``t1 == t2``) put the pole at infinity (``inf``).
     """
-    if mode not in ("brake", "drive"):
-        raise ParameterError(f"pitch_pole: mode = {mode!r}: expected 'brake' or 'drive'")
+    check_choice("pitch_pole: mode", mode, ("brake", "drive"))
     if eq is None:
         eq = equilibrium(p)
     k = _KINEMATICS(jnp.asarray(rolling_state(p, 0.0, eq)[:7]), p)

@@ -48,12 +48,13 @@ from typing import Any, TypeVar, dataclass_transform
 import jax
 import numpy as np
 
-from vehdyn.core.errors import ParameterError
+from vehdyn.core.errors import ParameterError, VehdynError
 
 __all__ = [
     "PLAUSIBLE_BY_UNIT",
     "ParamsBase",
     "allow_out_of_range",
+    "check_choice",
     "describe",
     "get_path",
     "is_parameters",
@@ -361,6 +362,28 @@ def _short_repr(value: Any, limit: int = 60) -> str:
     text = repr(value)
     text = text.encode("unicode_escape").decode("ascii") if not text.isprintable() else text
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def check_choice(
+    where: str,
+    value: Any,
+    allowed: Sequence[Any],
+    *,
+    error: type[VehdynError] = ParameterError,
+) -> None:
+    """Refuse a static option outside ``allowed`` in one line: ``"{where} = {value!r}: expected
+    one of a, b"`` (``error``: the error class, :class:`ParameterError` unless the caller reads a
+    file or command line).  A value matches only an allowed value of its own type (a ``str``
+    subclass matches a string; ``True`` is not ``1``; a list or array is no option), so any
+    value gets the message, never a comparison error."""
+    if not any(
+        (isinstance(value, str) and value == a) if isinstance(a, str)
+        else (type(value) is type(a) and value == a)
+        for a in allowed
+    ):  # fmt: skip
+        raise error(
+            f"{where} = {_short_repr(value)}: expected one of {', '.join(map(str, allowed))}"
+        )
 
 
 def _not_a_number(value: Any) -> str | None:

@@ -33,7 +33,7 @@ import numpy as np
 from vehdyn.core.errors import ConfigError, SimulationError
 from vehdyn.core.integrators import STEPPERS
 from vehdyn.core.model import Model
-from vehdyn.core.params import is_parameters
+from vehdyn.core.params import check_choice, is_parameters
 
 __all__ = ["FORMAT", "CoSimEngine", "Variable", "tunable_parameters"]
 
@@ -113,8 +113,7 @@ class CoSimEngine:
     """Fixed-step co-simulation of a vehdyn model (see module docstring)."""
 
     def __init__(self, model: Model, params: Any, x0: Any, u0: Any, *, dt: float, method: str):
-        if method not in STEPPERS:
-            raise ConfigError(f"FMU method = {method!r}: expected one of {', '.join(STEPPERS)}")
+        check_choice("FMU method", method, tuple(STEPPERS), error=ConfigError)
         if not (math.isfinite(dt) and dt > 0):
             raise ConfigError(f"FMU dt = {dt!r} [s]: expected a finite number > 0")
         model.check_params(params)

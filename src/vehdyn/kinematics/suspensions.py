@@ -39,7 +39,7 @@ import numpy as np
 from jax import Array
 
 from vehdyn.core.frames import rotation_from_vector
-from vehdyn.core.params import ParamsBase, param, parameters
+from vehdyn.core.params import ParamsBase, check_choice, param, parameters
 from vehdyn.kinematics.geometry import screw_axis, unit
 from vehdyn.kinematics.solver import Mechanism, carrier_point, carrier_points
 
@@ -454,12 +454,8 @@ class ArmHardpoints(ParamsBase):
 
 def raise_kind(hp: Any, allowed: tuple[str, ...]) -> None:
     """One-line error for a static ``kind``/``mode`` string outside ``allowed``."""
-    from vehdyn.core.errors import ParameterError
-
     field = "kind" if hasattr(hp, "kind") else "mode"
-    raise ParameterError(
-        f"{type(hp).__name__}.{field} = {getattr(hp, field)!r}: expected one of {', '.join(allowed)}"
-    )
+    check_choice(f"{type(hp).__name__}.{field}", getattr(hp, field), allowed)
 
 
 def _normals(e: Array) -> tuple[Array, Array]:

@@ -52,7 +52,7 @@ from jax import Array
 from scipy.interpolate import CubicSpline
 
 from vehdyn.core.frames import rotation_from_vector
-from vehdyn.core.params import ParamsBase, param, parameters
+from vehdyn.core.params import ParamsBase, check_choice, param, parameters
 from vehdyn.kinematics import geometry as geo
 from vehdyn.kinematics.solver import (
     Mechanism,
@@ -414,18 +414,13 @@ class AntiPitchParams(ParamsBase):
     drive_point: str = param("", "contact_point | wheel_centre (see class doc)", static=True)
 
     def _validate(self) -> None:
-        from vehdyn.core.errors import ParameterError
 
         for name, allowed in (
             ("axle", ("front", "rear")),
             ("brake_point", ANTI_POINTS),
             ("drive_point", ANTI_POINTS),
         ):
-            if getattr(self, name) not in allowed:
-                raise ParameterError(
-                    f"AntiPitchParams.{name} = {getattr(self, name)!r}: expected one of "
-                    f"{', '.join(allowed)}"
-                )
+            check_choice(f"AntiPitchParams.{name}", getattr(self, name), allowed)
 
 
 def with_anti_pitch(sweep: SweepResult, p: AntiPitchParams) -> SweepResult:

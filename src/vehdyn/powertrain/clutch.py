@@ -25,8 +25,7 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import at, param, parameters
+from vehdyn.core.params import at, check_choice, param, parameters
 from vehdyn.elements.friction import FrictionContact
 from vehdyn.powertrain.converter import Coupling
 
@@ -48,10 +47,7 @@ class ClutchParams(Coupling):
     contact: FrictionContact = param("", "stick-slip law of the friction faces (rotational)")
 
     def _validate(self) -> None:
-        if self.launch not in LAUNCH_MODES:
-            raise ParameterError(
-                f"ClutchParams.launch = {self.launch!r}: expected one of {', '.join(LAUNCH_MODES)}"
-            )
+        check_choice("ClutchParams.launch", self.launch, LAUNCH_MODES)
         l0, s0 = np.asarray(self.omega_l0), np.asarray(self.omega_s0)
         self._require(
             "omega_l1", np.asarray(self.omega_l1) > l0, lambda i: f"> omega_l0 = {at(l0, i):g}"

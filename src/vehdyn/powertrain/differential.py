@@ -31,8 +31,7 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import ParamsBase, at, param, parameters
+from vehdyn.core.params import ParamsBase, at, check_choice, param, parameters
 from vehdyn.elements.friction import FrictionContact
 
 __all__ = ["DIFF_KINDS", "DiffParams", "lock_rate", "lock_torque"]
@@ -54,10 +53,7 @@ class DiffParams(ParamsBase):
     contact: FrictionContact = param("", "stick-slip law of the clutch pack ('plate', 'locked')")
 
     def _validate(self) -> None:
-        if self.kind not in DIFF_KINDS:
-            raise ParameterError(
-                f"DiffParams.kind = {self.kind!r}: expected one of {', '.join(DIFF_KINDS)}"
-            )
+        check_choice("DiffParams.kind", self.kind, DIFF_KINDS)
         dw0 = np.asarray(self.dw0)
         self._require("dw1", np.asarray(self.dw1) > dw0, lambda i: f"> dw0 = {at(dw0, i):g}")
 

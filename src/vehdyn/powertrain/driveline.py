@@ -59,8 +59,7 @@ from typing import Any
 
 import jax.numpy as jnp
 
-from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import ParamsBase, param, parameters
+from vehdyn.core.params import ParamsBase, check_choice, param, parameters
 from vehdyn.powertrain import clutch as cl
 from vehdyn.powertrain import converter as tc
 from vehdyn.powertrain import differential as df
@@ -98,10 +97,7 @@ class DrivelineParams(ParamsBase):
     d: float = param("N m s/rad", "driveline torsional damping, reduced to the carrier", ge=0)
 
     def _validate(self) -> None:
-        if self.split not in SPLIT_MODES:
-            raise ParameterError(
-                f"DrivelineParams.split = {self.split!r}: expected one of {', '.join(SPLIT_MODES)}"
-            )
+        check_choice("DrivelineParams.split", self.split, SPLIT_MODES)
 
 
 def wheel_weights(xi: Any) -> Any:

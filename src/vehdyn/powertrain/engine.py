@@ -32,8 +32,7 @@ from typing import Any
 import jax.numpy as jnp
 import numpy as np
 
-from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import ParamsBase, at, param, parameters
+from vehdyn.core.params import ParamsBase, at, check_choice, param, parameters
 from vehdyn.powertrain.tables import check_table, interp1, interp2
 
 __all__ = [
@@ -74,11 +73,7 @@ class EngineParams(ParamsBase):
     )
 
     def _validate(self) -> None:
-        if self.throttle_law not in THROTTLE_LAWS:
-            raise ParameterError(
-                f"EngineParams.throttle_law = {self.throttle_law!r}: "
-                f"expected one of {', '.join(THROTTLE_LAWS)}"
-            )
+        check_choice("EngineParams.throttle_law", self.throttle_law, THROTTLE_LAWS)
         check_table(self, "speeds", ("T_full", "T_drag"), min_len=2)
         w, Td = np.asarray(self.speeds), np.asarray(self.T_drag)
         if np.any(w * Td > 0):

@@ -50,6 +50,7 @@ from typing import Any
 import numpy as np
 
 from vehdyn.core.errors import ConfigError
+from vehdyn.core.params import check_choice
 from vehdyn.road.grid import HeightMap, ProfileTrack
 
 __all__ = ["CRGData", "read_crg", "write_crg"]
@@ -174,8 +175,7 @@ def read_crg(path: str | Path, *, missing: str = "error") -> CRGData:
     by the nearest valid value of its cross section (a vehdyn choice, documented in
     ``docs/road.md``; a cross section without any valid value is still an error).
     """
-    if missing not in ("error", "nearest"):
-        raise ConfigError(f"read_crg missing = {missing!r}: expected 'error' or 'nearest'")
+    check_choice("read_crg missing", missing, ("error", "nearest"), error=ConfigError)
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"CRG file {path}: file not found")

@@ -28,7 +28,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.core.errors import ConfigError, ParameterError
-from vehdyn.core.params import ParamsBase, at, param, parameters
+from vehdyn.core.params import ParamsBase, at, check_choice, param, parameters
 from vehdyn.core.textfile import read_text
 from vehdyn.road.base import RoadSurface, Track
 
@@ -119,13 +119,6 @@ def _interp1(z: Any, origin: Any, step: Any, s: Any, method: str) -> tuple[Any, 
     return val, jnp.where(inside, slope, 0.0)
 
 
-def _check_method(cls: str, method: str, allowed: tuple[str, ...]) -> None:
-    if method not in allowed:
-        raise ParameterError(
-            f"{cls}.method = {method!r}: expected one of {', '.join(repr(a) for a in allowed)}"
-        )
-
-
 def _check_grid_values(cls: str, field: str, z: np.ndarray, min_shape: tuple[int, ...]) -> None:
     if z.ndim != len(min_shape) or any(a < b for a, b in zip(z.shape, min_shape, strict=True)):
         raise ParameterError(
@@ -148,7 +141,7 @@ class ProfileTrack(Track):
     method: str = param("", "interpolation: 'linear' or 'cubic' (Catmull-Rom)", static=True)
 
     def _validate(self) -> None:
-        _check_method("ProfileTrack", self.method, _METHODS_1D)
+        check_choice("ProfileTrack.method", self.method, _METHODS_1D)
         _check_grid_values("ProfileTrack", "heights", np.asarray(self.heights), (2,))
 
     @property
@@ -191,7 +184,7 @@ class TwoTrackRoad(RoadSurface, ParamsBase):
     method: str = param("", "interpolation along x: 'linear' or 'cubic'", static=True)
 
     def _validate(self) -> None:
-        _check_method("TwoTrackRoad", self.method, _METHODS_1D)
+        check_choice("TwoTrackRoad.method", self.method, _METHODS_1D)
         _check_grid_values("TwoTrackRoad", "z_left", np.asarray(self.z_left), (2,))
         if np.shape(self.z_right) != np.shape(self.z_left):
             self._fail(
@@ -257,7 +250,7 @@ class HeightMap(RoadSurface):
     method: str = param("", "interpolation: 'bilinear' or 'bicubic'", static=True)
 
     def _validate(self) -> None:
-        _check_method("HeightMap", self.method, _METHODS_2D)
+        check_choice("HeightMap.method", self.method, _METHODS_2D)
         _check_grid_values("HeightMap", "z", np.asarray(self.z), (2, 2))
 
     @property

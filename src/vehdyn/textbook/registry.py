@@ -14,6 +14,7 @@ from types import ModuleType
 from typing import Any
 
 from vehdyn.core.errors import ConfigError
+from vehdyn.core.params import check_choice
 
 __all__ = [
     "COLUMNS",
@@ -74,10 +75,7 @@ class Reproduction:
         run), ``"input"`` (an echoed given value), ``"identity"`` (true by construction),
         ``"derived"`` (arithmetic on given numbers).  Only ``computed`` rows are reproductions.
         """
-        if kind not in KINDS:
-            raise ConfigError(
-                f"reproduction row {item!r}: kind = {kind!r}: expected one of {', '.join(KINDS)}"
-            )
+        check_choice(f"reproduction row {item!r}: kind", kind, tuple(KINDS), error=ConfigError)
         self.rows.append(
             {
                 "item": item,

@@ -32,7 +32,7 @@ from typing import Any
 
 import jax.numpy as jnp
 
-from vehdyn.core.errors import ParameterError
+from vehdyn.core.params import check_choice
 from vehdyn.tire.params import SHAPE_LIMIT
 
 __all__ = ["TRANSITIONS", "characteristic", "global_slope"]
@@ -52,10 +52,7 @@ def global_slope(
     ``transition`` picks the curve between ``sM`` and ``sS`` (a static option,
     :func:`characteristic`).
     """
-    if transition not in TRANSITIONS:
-        raise ParameterError(
-            f"transition = {transition!r}: expected one of {', '.join(map(repr, TRANSITIONS))}"
-        )
+    check_choice("transition", transition, TRANSITIONS)
     s = jnp.asarray(s, dtype=float)
     # shape factor a = dF0 sM / FM, finite also for a lifted wheel (FM -> 0 with dF0 -> 0)
     FM_safe = jnp.where(FM > 0.0, FM, 1.0)

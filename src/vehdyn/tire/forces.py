@@ -52,7 +52,7 @@ from typing import Any, NamedTuple
 
 import jax.numpy as jnp
 
-from vehdyn.core.errors import ParameterError
+from vehdyn.core.params import check_choice
 from vehdyn.tire.characteristic import global_slope
 from vehdyn.tire.params import (
     Characteristics,
@@ -238,8 +238,7 @@ def combined_from_characteristics(
     parameters mixed over the direction of the slip itself), as LFDM does.  ``transition`` is
     the curve between ``sM`` and ``sS`` (:func:`~vehdyn.tire.characteristic`).
     """
-    if combined_slip not in ("normalised", "plain"):
-        raise ParameterError(f"combined_slip = {combined_slip!r}: expected 'normalised' or 'plain'")
+    check_choice("combined_slip", combined_slip, ("normalised", "plain"))
     if combined_slip == "normalised":
         rx = c.FMx_t / c.dF0x_t
         ry = c.FMy_t / c.dF0y_t

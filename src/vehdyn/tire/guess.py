@@ -26,6 +26,7 @@ import math
 from typing import Any
 
 from vehdyn.core.errors import ParameterError
+from vehdyn.core.params import check_choice
 from vehdyn.core.units import G_NOTES
 from vehdyn.tire.params import TMeasyParams
 
@@ -110,8 +111,7 @@ def engineer_guess(
     for name, (value, lo, hi) in checks.items():
         if not lo <= value <= hi:
             raise ParameterError(f"engineer_guess.{name} = {value:g}: expected {lo:g} ... {hi:g}")
-    if kind not in PATTERNS:
-        raise ParameterError(f"engineer_guess.kind = {kind!r}: expected one of 'car', 'truck'")
+    check_choice("engineer_guess.kind", kind, tuple(PATTERNS))
     F_LI = load_index_capacity(load_index)
     Fz_N = 0.8 * F_LI if nominal_load is None else float(nominal_load)
     if not Fz_N > 0:

@@ -36,7 +36,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from vehdyn.core.errors import ParameterError
-from vehdyn.core.params import ParamsBase, at, param, parameters
+from vehdyn.core.params import ParamsBase, at, check_choice, param, parameters
 
 __all__ = [
     "SHAPE_LIMIT",
@@ -151,12 +151,7 @@ class TMeasyParams(ParamsBase):
 
     def _validate(self) -> None:
         for name, allowed in _OPTIONS.items():
-            value = getattr(self, name)
-            if not isinstance(value, str) or value not in allowed:
-                raise ParameterError(
-                    f"TMeasyParams.{name} = {value!r}: expected one of "
-                    + ", ".join(map(repr, allowed))
-                )
+            check_choice(f"TMeasyParams.{name}", getattr(self, name), allowed)
 
         # element-wise (batch-safe): every check broadcasts over batched fields
         def a(name: str) -> np.ndarray:
