@@ -17,6 +17,9 @@ import vehdyn
 from vehdyn.analysis.pitch import rolling_state
 from vehdyn.models import pitch_plane as pp
 
+# ~45 s for the module (three 66 s runs at 1 ms and their one compilation) on the loaded VM
+pytestmark = pytest.mark.slow
+
 DT, T_END, SAVE = 1e-3, 66.0, 10  # 1 ms steps (the issue's), 10 ms samples (jerk resolved)
 T_HOLD = (2.0, 62.0)  # the 60 s measured: after 2 s in which the compliance takes up the load
 T_REL = (62.0, 62.5)  # brake released by a ramp
