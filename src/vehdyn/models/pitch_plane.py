@@ -46,10 +46,11 @@ Forces (last columns of tables 3.1, 3.2):
   + v_N`` the transport velocity of the slip (2.51).  The notes name these dynamic tire forces
   (section 5.5.1: TMeasy in VeDynA, "calculated dynamically with respect to the tire
   deformation") but print no equations for them; the law is the tread-particle picture of Eqs.
-  (2.40)-(2.46) with the patch as one particle, derived in :mod:`vehdyn.tire.dynamics`.  In steady state ``F_xi = F_xi^S`` (the former steady-state tire
-  exactly); at standstill the patch sticks and the tire is a spring ``c_x``: a braked car on a
-  grade creeps only with ``v_N F_x / G_x`` (0.7 mm in 60 s on a 20 % grade at ``v_N`` = 1 mm/s, which the
-  bounded stiffness of the patch spring allows with explicit steps of 1 ms), where the
+  (2.40)-(2.46) with the patch as one particle, derived in :mod:`vehdyn.tire.dynamics`.  In
+  steady state ``F_xi = F_xi^S`` (the former steady-state tire exactly); at standstill the patch
+  sticks and the tire is a spring ``c_x``: a braked car on a grade creeps only with
+  ``v_N F_x / G_x`` (0.7 mm in 60 s on a 20 % grade at ``v_N`` = 1 mm/s, which the bounded
+  stiffness of the patch spring allows with explicit steps of 1 ms), where the
   steady-state tire acted as a damper ``G_x / v_N`` at rest and let a held car creep at
   ``v_N F_x / G_x`` with the ``v_N`` of 0.5 m/s its explicit step needed (2.9 m in 60 s under
   the 1667 N push of issue 19); each axle carries ``n_tires`` equal tires.

@@ -8,8 +8,8 @@ provenance: >
   tire/passenger_car_205_55R16 (an engineer's guess after Rill 2015, see that file) with one change:
   the slip regularisation speed v_N = 1 mm/s instead of 10 mm/s, as in vehicle/lfdm_sedan: with
   the dynamic tire (tread deflection states) a braked car at rest creeps only with v_N F_x / G_x
-  (0.7 mm in 60 s on a 20 % grade, tests/pitch/test_standstill.py); the patch spring bounds the stiffness, so RK4 stays
-  stable down to standstill at dt = 1 ms.  (Before the tread states the preset needed
+  (0.7 mm in 60 s on a 20 % grade, tests/pitch/test_standstill.py); the patch spring bounds
+  the stiffness, so RK4 stays stable down to standstill at dt = 1 ms.  (Before the tread states the preset needed
   v_N = 0.5 m/s for RK4 at 0.2 ms, and a held car crept at v_N F_x / G_x ~ 5 cm/s.)
   Linear kinematics without anti-dive/anti-squat (dx/dz = 0, dbeta/dz = 0); spring preloads are
   the static values of Eq. (3.54), so z_1 = z_2 = 0 is the static position.  Road friction mu
