@@ -32,6 +32,19 @@ A dead band ``e_dead`` on the target offsets ``y_k`` models a driver who ignores
 errors (the lane-keeping variant on uneven roads, section 6.1.3.2, :func:`lane_keeping_params`).
 One preview point is the classic single-point preview driver.
 
+Anticipation (Donges' two-level driver: an anticipatory open-loop part from the path's curvature
+ahead and a compensatory closed-loop part from the deviations): the pursuit curvature ``kappa_k``
+splits into what the path itself asks for -- the pursuit curvature ``kappa_k^P`` of a car exactly
+on the path (at the projection, heading along it), a weighted mean of the path's curvature over
+the first metres of the look-ahead -- and the feedback on the deviation, ``kappa_k - kappa_k^P``
+(zero on the path).  With ``ff_weight = w`` the commanded curvature is
+``kappa_c = w kappa_P(s + v T_ff) + (1 - w) mean(kappa_k^P) + mean(kappa_k - kappa_k^P) - k_i
+e_int``: the path curvature ``T_ff = ff_time`` ahead replaces (``w = 1``) the pursuit's own
+average, which lies only a fraction of the look-ahead ahead and so lags a course whose curvature
+reverses quickly (the minimum-curvature ISO 3888 lines reverse theirs within a few metres): ``T_ff`` covers the
+driver's dead time, its neuromuscular lag and the build-up of the vehicle's yaw response.
+``w = 0`` is the plain multi-point pursuit.
+
 Longitudinal driver (speed controller)
 --------------------------------------
 PI control of the speed error to a target profile ``v_T(t)`` (:class:`SpeedProfile`) with
@@ -99,6 +112,11 @@ class LateralDriverParams(ParamsBase):
     )
     steering_ratio: float = param("-", "driver's internal model: steering ratio i_s", gt=0)
     k_i: float = param("1/(m^2 s)", "integral gain on the lateral offset", ge=0)
+    ff_weight: float = param(
+        "-", "weight of the curvature anticipation (0: pure pursuit, 1: path curvature ahead)",
+        ge=0, le=1,
+    )  # fmt: skip
+    ff_time: float = param("s", "preview time T_ff of the curvature anticipation", ge=0)
     e_dead: float = param("m", "dead band on the preview offsets (0: none)", ge=0)
     tau_delay: float = param("s", "driver dead time (first-order Pade)", gt=0)
     tau_nm: float = param("s", "neuromuscular lag", gt=0)
@@ -147,13 +165,21 @@ def _lateral_law(u: Any, s_path: Any, e_int: Any, p: LateralDriverParams) -> dic
     c, sn = jnp.cos(chi), jnp.sin(chi)
     look = p.l_0 + jnp.asarray(p.preview_times) * v
     q = p.path.at(proj.s + look)
-    dx, dy = q.x - u.x, q.y - u.y
-    xl = dx * c + dy * sn
-    yl = -dx * sn + dy * c
-    yl = yl - jnp.clip(yl, -p.e_dead, p.e_dead)
-    kappa_k = 2.0 * yl / (xl**2 + yl**2)
     w = jnp.asarray(p.preview_weights)
-    kappa = jnp.sum(w * kappa_k) / jnp.sum(w) - p.k_i * e_int
+
+    def pursuit(x0: Any, y0: Any, c: Any, sn: Any) -> Any:
+        dx, dy = q.x - x0, q.y - y0
+        xl = dx * c + dy * sn
+        yl = -dx * sn + dy * c
+        yl = yl - jnp.clip(yl, -p.e_dead, p.e_dead)
+        return jnp.sum(w * 2.0 * yl / (xl**2 + yl**2)) / jnp.sum(w)
+
+    kappa_pursuit = pursuit(u.x, u.y, c, sn)
+    # the same from the projection, heading along the path: what the path itself asks for
+    cp, sp = jnp.cos(proj.psi), jnp.sin(proj.psi)
+    kappa_path = pursuit(u.x + proj.e * sp, u.y - proj.e * cp, cp, sp)
+    kappa_ff = p.path.at(proj.s + p.ff_time * v).kappa
+    kappa = kappa_pursuit + p.ff_weight * (kappa_ff - kappa_path) - p.k_i * e_int
     delta_sw = p.steering_ratio * (p.wheelbase + p.understeer_gradient * v**2) * kappa
     heading_err = chi - proj.psi
     ds = u.v_x * jnp.cos(heading_err) / jnp.maximum(1.0 - proj.kappa * proj.e, 0.2)
@@ -232,6 +258,8 @@ def lane_keeping_params(
         understeer_gradient=understeer_gradient,
         steering_ratio=steering_ratio,
         k_i=0.0,
+        ff_weight=0.0,
+        ff_time=0.0,
         e_dead=e_dead,
         tau_delay=tau_delay,
         tau_nm=tau_nm,
