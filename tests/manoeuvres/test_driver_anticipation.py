@@ -29,6 +29,7 @@ def _params(w: float, t_ff: float, **kw) -> drv.LateralDriverParams:
         "k_i": 0.0,
         "ff_weight": w,
         "ff_time": t_ff,
+        "ff_time_v": 0.0,
         "e_dead": 0.0,
         "tau_delay": 0.08,
         "tau_nm": 0.08,

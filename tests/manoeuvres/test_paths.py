@@ -130,3 +130,45 @@ def test_iso3888_dimensions() -> None:
     cones = c.cones()
     assert cones.shape[1] == 2
     assert np.any(np.isclose(cones[:, 0], 61.0))
+
+
+def _line(c):
+    q = jax.vmap(c.path.at)(jnp.asarray(c.path.s_grid()))
+    return tuple(np.asarray(a) for a in (q.x, q.y, q.psi, q.kappa))
+
+
+def test_iso3888_2_minimum_curvature_line() -> None:
+    W, front, rear = 1.9, 2.1, 2.5
+    c = iso3888_2(W, front=front, rear=rear, margin=0.1, sharpness=0.02)
+    x, y, psi, kappa = _line(c)
+    ds = float(c.path.ds)
+    # the sharpness bound of the linear programme: |d kappa / ds| <= 0.02 1/m^2 (the line's
+    # curvature is the LP's, interpolated linearly between its 0.5 m nodes: no overshoot)
+    assert np.max(np.abs(np.diff(kappa))) / ds <= 0.02 * 1.001
+    # every body corner (heading along the line) stays inside the lanes with the margin less
+    # the small-angle error of the LP's corners, (W/2)(1 - cos psi) + front (psi - sin psi)
+    err = 0.5 * W * (1 - np.cos(np.max(np.abs(psi)))) + 0.01
+    for lx, ly in ((front, 0.5 * W), (front, -0.5 * W), (-rear, 0.5 * W), (-rear, -0.5 * W)):
+        cx = x + np.cos(psi) * lx - np.sin(psi) * ly
+        cy = y + np.sin(psi) * lx + np.cos(psi) * ly
+        for lane in c.lanes:
+            m = (cx >= lane.x_start) & (cx <= lane.x_end)
+            slack = min(0.1, 0.8 * 0.5 * (lane.width - W))  # the LP's margin of the lane
+            assert np.all(cy[m] <= lane.y_left - slack + err), lane.name
+            assert np.all(cy[m] >= lane.y_right + slack - err), lane.name
+    # minimum peak curvature: a wider margin or a lower sharpness bound can only cost
+    # curvature (each tightens the LP's feasible set)
+    k_peak = np.max(np.abs(kappa))
+    for kw in ({"margin": 0.2, "sharpness": 0.02}, {"margin": 0.1, "sharpness": 0.01}):
+        k2 = np.max(np.abs(_line(iso3888_2(W, front=front, rear=rear, **kw))[3]))
+        assert k2 >= k_peak * (1 - 1e-6), kw
+    # and no more than the unconstrained-sharpness optimum plus what the bound costs (measured
+    # 0.4 %: the reversal over 2.5 m instead of one node)
+    k_free = np.max(
+        np.abs(_line(iso3888_2(W, front=front, rear=rear, margin=0.1, sharpness=10.0))[3])
+    )
+    assert k_free <= k_peak <= 1.02 * k_free
+    # a body too wide for the entry lane gets one line naming it
+    with pytest.raises(ParameterError, match="no line keeps the body inside") as exc:
+        iso3888_2(W, front=front, rear=rear, margin=0.1, sharpness=0.001)
+    assert "\n" not in str(exc.value)

@@ -39,11 +39,12 @@ on the path (at the projection, heading along it), a weighted mean of the path's
 the first metres of the look-ahead -- and the feedback on the deviation, ``kappa_k - kappa_k^P``
 (zero on the path).  With ``ff_weight = w`` the commanded curvature is
 ``kappa_c = w kappa_P(s + v T_ff) + (1 - w) mean(kappa_k^P) + mean(kappa_k - kappa_k^P) - k_i
-e_int``: the path curvature ``T_ff = ff_time`` ahead replaces (``w = 1``) the pursuit's own
-average, which lies only a fraction of the look-ahead ahead and so lags a course whose curvature
-reverses quickly (the minimum-curvature ISO 3888 lines reverse theirs within a few metres): ``T_ff`` covers the
-driver's dead time, its neuromuscular lag and the build-up of the vehicle's yaw response.
-``w = 0`` is the plain multi-point pursuit.
+e_int``: the path curvature ``T_ff`` ahead replaces (``w = 1``) the pursuit's own average, which
+lies only a fraction of the look-ahead ahead and so lags a course whose curvature reverses
+quickly (the minimum-curvature ISO 3888 lines reverse theirs within a few metres).  ``T_ff =
+ff_time + ff_time_v v`` covers the lag from the driver's command to the car's path curvature,
+which grows with the speed (the build-up of the side slip, of time constant about ``m v / (c_S1 +
+c_S2)`` in the single-track model).  ``w = 0`` is the plain multi-point pursuit.
 
 Longitudinal driver (speed controller)
 --------------------------------------
@@ -116,7 +117,10 @@ class LateralDriverParams(ParamsBase):
         "-", "weight of the curvature anticipation (0: pure pursuit, 1: path curvature ahead)",
         ge=0, le=1,
     )  # fmt: skip
-    ff_time: float = param("s", "preview time T_ff of the curvature anticipation", ge=0)
+    ff_time: float = param("s", "preview time T_ff of the curvature anticipation at v = 0", ge=0)
+    ff_time_v: float = param(
+        "s^2/m", "rise of the anticipation time with the speed, T_ff = ff_time + ff_time_v v", ge=0
+    )
     e_dead: float = param("m", "dead band on the preview offsets (0: none)", ge=0)
     tau_delay: float = param("s", "driver dead time (first-order Pade)", gt=0)
     tau_nm: float = param("s", "neuromuscular lag", gt=0)
@@ -178,7 +182,7 @@ def _lateral_law(u: Any, s_path: Any, e_int: Any, p: LateralDriverParams) -> dic
     # the same from the projection, heading along the path: what the path itself asks for
     cp, sp = jnp.cos(proj.psi), jnp.sin(proj.psi)
     kappa_path = pursuit(u.x + proj.e * sp, u.y - proj.e * cp, cp, sp)
-    kappa_ff = p.path.at(proj.s + p.ff_time * v).kappa
+    kappa_ff = p.path.at(proj.s + (p.ff_time + p.ff_time_v * v) * v).kappa
     kappa = kappa_pursuit + p.ff_weight * (kappa_ff - kappa_path) - p.k_i * e_int
     delta_sw = p.steering_ratio * (p.wheelbase + p.understeer_gradient * v**2) * kappa
     heading_err = chi - proj.psi
@@ -260,6 +264,7 @@ def lane_keeping_params(
         k_i=0.0,
         ff_weight=0.0,
         ff_time=0.0,
+        ff_time_v=0.0,
         e_dead=e_dead,
         tau_delay=tau_delay,
         tau_nm=tau_nm,

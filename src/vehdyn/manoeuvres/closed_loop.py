@@ -31,6 +31,7 @@ from vehdyn.manoeuvres.vehicle import TestVehicle
 from vehdyn.road.paths import Path
 
 __all__ = [
+    "LANE_CHANGE_ANTICIPATION",
     "LANE_CHANGE_PREVIEW",
     "ClosedLoop",
     "closed_loop",
@@ -38,8 +39,15 @@ __all__ = [
     "speed_driver_for",
 ]
 
-LANE_CHANGE_PREVIEW = (0.2, 0.4, 0.6, 0.8)
+LANE_CHANGE_PREVIEW = (0.25, 0.5, 0.75, 1.0)
 """Preview times [s] of the lane-change driver (ISO 3888)."""
+
+LANE_CHANGE_ANTICIPATION = {"ff_weight": 1.0, "ff_time": 0.0, "ff_time_v": 0.012}
+"""Curvature anticipation of the lane-change driver (:mod:`vehdyn.control.driver`): the path
+curvature ``0.012 v`` seconds ahead (0.2 s at 60 km/h).  Tuned on the planar mid-size car on the
+minimum-curvature ISO 3888-2 line: a constant anticipation time passes only a band of speeds
+(0.15 s: 40-52 km/h, 0.2 s: 52-55 km/h; earlier it cuts the corners, later it lags), the time
+proportional to the speed passes 35-55 km/h (docs/manoeuvres.md)."""
 
 _LATERAL_LINKS = (("x", "x"), ("y", "y"), ("psi", "psi"), ("v_x", "v_x"), ("beta", "beta"))
 
@@ -54,6 +62,7 @@ def lateral_driver_for(
     k_i: float = 0.002,
     ff_weight: float = 0.0,
     ff_time: float = 0.0,
+    ff_time_v: float = 0.0,
     tau_delay: float = 0.08,
     tau_nm: float = 0.08,
     delta_sw_max: float = math.radians(540.0),
@@ -64,9 +73,12 @@ def lateral_driver_for(
     and rate limits (540 deg, 1000 deg/s).
 
     The preview is a compromise, measured with the planar test car: 0.3 ... 1.2 s follows a
-    100 m circle at 80 km/h within 5 cm, while 0.2 ... 0.8 s (what the lane-change procedures
-    use: :data:`LANE_CHANGE_PREVIEW`) tracks the ISO 3888 line more tightly but oscillates on a
-    circle above about 70 km/h."""
+    100 m circle at 80 km/h within 5 cm, while 0.2 ... 0.8 s tracks the ISO 3888 line more
+    tightly but oscillates on a circle above about 70 km/h.  The lane-change driver
+    (:func:`vehdyn.manoeuvres.iso3888.lane_change_driver`) previews 0.25 ... 1.0 s
+    (:data:`LANE_CHANGE_PREVIEW`) and anticipates the line's curvature
+    (:data:`LANE_CHANGE_ANTICIPATION`; ``ff_weight``, ``ff_time``, ``ff_time_v`` of
+    :class:`~vehdyn.control.driver.LateralDriverParams`, none by default)."""
     w = np.ones(len(preview_times)) if preview_weights is None else np.asarray(preview_weights)
     return drv.LateralDriverParams(
         path=path,
@@ -79,6 +91,7 @@ def lateral_driver_for(
         k_i=k_i,
         ff_weight=ff_weight,
         ff_time=ff_time,
+        ff_time_v=ff_time_v,
         e_dead=0.0,
         tau_delay=tau_delay,
         tau_nm=tau_nm,

@@ -29,6 +29,7 @@ from vehdyn.core.errors import ParameterError
 from vehdyn.core.params import stack_params
 from vehdyn.manoeuvres import metrics as mt
 from vehdyn.manoeuvres.closed_loop import (
+    LANE_CHANGE_ANTICIPATION,
     LANE_CHANGE_PREVIEW,
     closed_loop,
     lateral_driver_for,
@@ -38,7 +39,7 @@ from vehdyn.manoeuvres.result import ManoeuvreResult
 from vehdyn.manoeuvres.vehicle import TestVehicle
 from vehdyn.road.paths import ConeCourse, iso3888_1, iso3888_2
 
-__all__ = ["course_for", "highest_passing_speed", "lane_change"]
+__all__ = ["course_for", "highest_passing_speed", "lane_change", "lane_change_driver"]
 
 
 def course_for(veh: TestVehicle, part: int) -> ConeCourse:
@@ -54,12 +55,25 @@ def _course(part: int, width: float, front: float, rear: float) -> ConeCourse:
     return make(width, front=front, rear=rear)
 
 
+def lane_change_driver(veh: TestVehicle, course: ConeCourse, **options: Any) -> Any:
+    """The lane-change driver for ``veh`` on ``course``: :func:`lateral_driver_for` with the
+    preview :data:`LANE_CHANGE_PREVIEW` and the curvature anticipation
+    :data:`LANE_CHANGE_ANTICIPATION`; ``options`` override its keywords."""
+    kw: dict[str, Any] = {"preview_times": LANE_CHANGE_PREVIEW, **LANE_CHANGE_ANTICIPATION}
+    return lateral_driver_for(veh, course.path, **{**kw, **options})
+
+
 def _run_speeds(
-    veh: TestVehicle, course: ConeCourse, part: int, speeds: np.ndarray, cone_radius: float
+    veh: TestVehicle,
+    course: ConeCourse,
+    part: int,
+    speeds: np.ndarray,
+    cone_radius: float,
+    driver: dict[str, Any] | None = None,
 ) -> tuple[list[dict[str, np.ndarray]], list[dict[str, Any]]]:
     loop = closed_loop(veh, lateral=True, longitudinal=True)
     lead_in = -float(course.path.x[0])
-    lat = lateral_driver_for(veh, course.path, preview_times=LANE_CHANGE_PREVIEW)
+    lat = lane_change_driver(veh, course, **(driver or {}))
     params, x0s = [], []
     for v in speeds:
         t_rel = lead_in / v if part == 2 else NEVER
@@ -125,18 +139,25 @@ def lane_change(
     part: int = 2,
     v: float | Sequence[float] = 60.0 / 3.6,
     cone_radius: float = 0.0,
+    driver: dict[str, Any] | None = None,
 ) -> ManoeuvreResult:
-    """ISO 3888-``part`` at the entry speed(s) ``v`` [m/s] (several speeds: one batch)."""
+    """ISO 3888-``part`` at the entry speed(s) ``v`` [m/s] (several speeds: one batch);
+    ``driver``: keywords of :func:`lane_change_driver` (default: the trained test driver)."""
     course = course_for(veh, part)
     speeds = np.atleast_1d(np.asarray(v, dtype=float))
     if speeds.ndim != 1 or np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
         raise ParameterError(f"iso3888: v = {v!r} [m/s]: expected speeds > 0")
-    runs, rows = _run_speeds(veh, course, part, speeds, cone_radius)
+    runs, rows = _run_speeds(veh, course, part, speeds, cone_radius, driver)
     passed = all(r["passed"] for r in rows)
     return ManoeuvreResult(
         name=f"iso3888_{part}",
         vehicle=veh.name,
-        options={"part": part, "v": speeds.tolist(), "cone_radius": cone_radius},
+        options={
+            "part": part,
+            "v": speeds.tolist(),
+            "cone_radius": cone_radius,
+            "driver": dict(driver or {}),
+        },
         runs={f"{r['v_set_kmh']:.1f}kmh": ch for r, ch in zip(rows, runs, strict=True)},
         table=rows,
         metrics={
@@ -159,6 +180,7 @@ def highest_passing_speed(
     n: int = 16,
     rounds: int = 2,
     cone_radius: float = 0.0,
+    driver: dict[str, Any] | None = None,
 ) -> ManoeuvreResult:
     """Highest passing entry speed by batched bisection (module docstring).
 
@@ -180,7 +202,7 @@ def highest_passing_speed(
     runs: dict[str, dict[str, np.ndarray]] = {}
     for rnd in range(rounds):
         speeds = np.linspace(lo, hi, n)
-        rr, rows = _run_speeds(veh, course, part, speeds, cone_radius)
+        rr, rows = _run_speeds(veh, course, part, speeds, cone_radius, driver)
         for r, ch in zip(rows, rr, strict=True):
             r["round"] = rnd
             runs[f"r{rnd}_{r['v_set_kmh']:.2f}kmh"] = ch
@@ -219,6 +241,7 @@ def highest_passing_speed(
             "n": n,
             "rounds": rounds,
             "cone_radius": cone_radius,
+            "driver": dict(driver or {}),
         },
         runs=runs,
         table=all_rows,

@@ -20,9 +20,11 @@ piecewise-constant curvature per step.  The clothoid of section 4.1.4 is the cur
 
 ISO 3888 cone courses (:func:`iso3888_1`, :func:`iso3888_2`) give the lanes (boundaries for
 cone-hit checks) and a test driver's line for a body of given size (the driver sees the path, not
-the cones): the centre of gravity on the side of each lane nearest the next lane, joined by cosine
-transitions placed for the smallest peak curvature that keeps all body corners in the lanes.  Dimensions (vehicle width ``W``) from
-ISO 3888-1:2018 and ISO 3888-2:2011 (summary in the project's reference facts):
+the cones): the centre-of-gravity line of the smallest peak curvature, with a bounded rate of
+change of the curvature (``sharpness``), that keeps all body corners (the body yawing with the
+line) a ``margin`` inside the lanes -- a linear programme, since the corners move linearly with the
+line's offset and slope at small yaw angles.  Dimensions (vehicle width ``W``) from ISO
+3888-1:2018 and ISO 3888-2:2011 (summary in the project's reference facts):
 
 * ISO 3888-1 (double lane change): lane 1 15 m long, ``1.1 W + 0.25`` wide; gap 30 m; lane 3
   25 m long, ``1.2 W + 0.25`` wide, offset 3.5 m (between the lanes' right-hand boundaries, a
@@ -36,7 +38,6 @@ ISO 3888-1:2018 and ISO 3888-2:2011 (summary in the project's reference facts):
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import logging
 import math
 from collections.abc import Sequence
@@ -51,6 +52,8 @@ from vehdyn.core.params import ParamsBase, param, parameters
 _log = logging.getLogger(__name__)
 
 __all__ = [
+    "LINE_MARGIN",
+    "LINE_SHARPNESS",
     "ConeCourse",
     "Lane",
     "Path",
@@ -360,23 +363,6 @@ class ConeCourse:
         return self.lanes[-1].x_end
 
 
-def _cosine(tau: np.ndarray) -> np.ndarray:
-    t = np.clip(tau, 0.0, 1.0)
-    return 0.5 * (1.0 - np.cos(np.pi * t))
-
-
-def _transition(
-    x: np.ndarray, x_a: float, x_b: float, y0: float, y1: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """Cosine transition from ``y0`` to ``y1`` over ``[x_a, x_b]``: ``y(x)`` and ``y'(x)``."""
-    L = x_b - x_a
-    tau = (x - x_a) / L
-    inside = (tau > 0.0) & (tau < 1.0)
-    y = y0 + (y1 - y0) * _cosine(tau)
-    dy = np.where(inside, (y1 - y0) * 0.5 * np.pi / L * np.sin(np.pi * tau), 0.0)
-    return y, dy
-
-
 def _corners_inside(
     x: np.ndarray,
     y: np.ndarray,
@@ -400,6 +386,27 @@ def _corners_inside(
     return True
 
 
+def _course(
+    name: str,
+    lanes: Sequence[Lane],
+    body: tuple[float, float, float],
+    cone_spacing: float,
+    margin: float,
+    lead_in: float,
+    run_out: float,
+    ds: float,
+    sharpness: float,
+) -> ConeCourse:
+    if not (isinstance(margin, int | float) and 0.0 <= margin < 1.0):
+        raise ParameterError(f"{name}: margin = {margin!r} [m]: expected 0 <= margin < 1")
+    sharpness = _positive(name, "sharpness", sharpness, "1/m^2")
+    path = _course_path(
+        lanes, body=body, margin=margin, lead_in=lead_in, run_out=run_out, ds=ds,
+        sharpness=sharpness,
+    )  # fmt: skip
+    return ConeCourse(name, body[2], tuple(lanes), path, cone_spacing)
+
+
 def _course_path(
     lanes: Sequence[Lane],
     *,
@@ -408,54 +415,125 @@ def _course_path(
     lead_in: float,
     run_out: float,
     ds: float,
+    sharpness: float,
 ) -> Path:
-    """A test driver's line: the centre of gravity on the side of each lane nearest to the next
-    one (``width / 2 + margin`` from the boundary), joined by cosine transitions whose start and
-    end are chosen -- by a grid search -- for the smallest peak curvature with every corner of the
-    body (``body = (front, rear, width)``, from the centre of gravity) at least ``margin`` inside
-    the lanes (a lane with less slack than ``margin``: 80 % of its slack).  If no transition in
-    the search window keeps the body inside with these margins, the transition spans exactly the
-    gap -- the case of ISO 3888-2 with a passenger car, whose narrow entry lane allows little yaw
-    while the rear is still in it."""
-    # a lane narrower than the body plus two margins gets 80 % of its slack as its margin
+    """A test driver's line: the centre-of-gravity line of the smallest peak curvature that keeps
+    every body corner (``body = (front, rear, width)``, from the centre of gravity) at least
+    ``margin`` inside each lane while the corner is in the lane's x-range (a lane with less slack
+    than ``margin``: 80 % of its slack) and changes its curvature by at most ``sharpness`` per
+    metre, found as a linear programme (:func:`_min_curvature_line`).
+    The line starts on the entry lane's centre line 20 m before the course and runs out straight
+    after it (along x beyond the exit lane)."""
     margins = [min(margin, 0.8 * 0.5 * (lane.width - body[2])) for lane in lanes]
-    levels = []
-    for i, lane in enumerate(lanes):
-        half = 0.5 * body[2] + margins[i]
-        nxt = lanes[i + 1] if i + 1 < len(lanes) else None
-        prv = lanes[i - 1] if i > 0 else None
-        ref = nxt if nxt is not None else prv
-        assert ref is not None
-        up = ref.y_centre > lane.y_centre
-        levels.append(lane.y_left - half if up else lane.y_right + half)
     x = np.arange(lanes[0].x_start - lead_in, lanes[-1].x_end + run_out + 1e-9, ds / 4.0)
-    # entry: from the entry lane's centre line to its side, over the last 20 m of the lead-in
-    y, dy = _transition(x, lanes[0].x_start - min(20.0, lead_in), lanes[0].x_start,
-                        lanes[0].y_centre, levels[0])  # fmt: skip
-    for i, (lane, nxt) in enumerate(itertools.pairwise(lanes)):
-        d = levels[i + 1] - levels[i]
-        best = None
-        xa_grid = np.linspace(lane.x_end - 15.0, lane.x_end + 2.0, 35)
-        xb_grid = np.linspace(nxt.x_start - 2.0, nxt.x_start + 15.0, 35)
-        near = (x >= lane.x_start - 5.0) & (x <= nxt.x_end + 5.0)
-        for xa in xa_grid:
-            for xb in xb_grid:
-                if xb - xa < 2.0:
-                    continue
-                k_peak = abs(d) * 0.5 * (np.pi / (xb - xa)) ** 2
-                if best is not None and k_peak >= best[0]:
-                    continue
-                yt, dyt = _transition(x[near], xa, xb, levels[i], levels[i + 1])
-                if _corners_inside(x[near], yt, dyt, (lane, nxt), body, margins[i : i + 2]):
-                    best = (k_peak, xa, xb)
-        if best is None:  # no feasible line: the gap is too short for this body
-            _log.warning(
-                "%s -> %s: no line keeps the body inside; crossing the gap", lane.name, nxt.name
-            )
-            best = (0.0, lane.x_end, nxt.x_start)
-        yt, dyt = _transition(x, best[1], best[2], 0.0, d)
-        y, dy = y + yt, dy + dyt
+    y = _min_curvature_line(x, lanes, body, margins, sharpness=sharpness)
     return polyline(x, y, ds=ds)
+
+
+def _min_curvature_line(
+    x_out: np.ndarray,
+    lanes: Sequence[Lane],
+    body: tuple[float, float, float],
+    margins: Sequence[float],
+    *,
+    h: float = 0.5,
+    slack: float = 1.03,
+    sharpness: float,
+) -> np.ndarray:
+    """Lateral position ``y(x_out)`` [m] of the minimum-peak-curvature line through the lanes.
+
+    Unknowns ``y_i`` on a grid of step ``h`` [m] from 20 m before the first lane to 15 m after
+    the last one.  Constraints, linear in ``y`` (small yaw angles, heading ``psi ~ y'``): each
+    body corner at ``x_i + l_x`` (``l_x = front`` or ``-rear``) lies at ``y_i + l_x y'_i +/- W/2``
+    and must stay ``margin`` inside every lane whose x-range holds it; ``|y''_i| <= t``;
+    ``|y''_{i+1} - y''_i| <= sharpness h`` (a finite steering rate); the grid
+    starts on the entry lane's centre line and both ends are straight (``y' = 0``).  Stage 1
+    minimises the peak curvature ``t``; stage 2 minimises the total curvature ``sum |y''_i| h``
+    with the peak at most ``slack t*`` (the bang-bang solutions of stage 1 are not unique: stage 2
+    keeps the curvature where the lanes need it).  On ``x_out`` the grid's curvature is
+    interpolated linearly and integrated twice (straight beyond the grid).  The small-angle corners are checked exactly afterwards
+    (:func:`_corners_inside`; the approximation errs by ``(W/2)(1 - cos psi)``, 4 cm at 0.3 rad,
+    covered by the margins); an infeasible course is an error naming the body."""
+    import scipy.sparse as sps
+    from scipy.optimize import linprog
+
+    front, rear, W = body
+    x = np.arange(lanes[0].x_start - 20.0, lanes[-1].x_end + 15.0 + 1e-9, h)
+    n = x.size
+    ci, cj, cv, lo, hi = [], [], [], [], []
+    k = 0
+    for i in range(1, n - 1):
+        for lx in (front, -rear):
+            for lane, m in zip(lanes, margins, strict=True):
+                if lane.x_start <= x[i] + lx <= lane.x_end:
+                    ci += [k, k, k]
+                    cj += [i, i + 1, i - 1]
+                    cv += [1.0, lx / (2 * h), -lx / (2 * h)]
+                    lo.append(lane.y_right + m + 0.5 * W)
+                    hi.append(lane.y_left - m - 0.5 * W)
+                    k += 1
+    A_c = sps.csr_matrix((cv, (ci, cj)), shape=(k, n))
+    hi = np.asarray(hi)
+    rows = np.repeat(np.arange(n - 2), 3)
+    cols = (np.arange(1, n - 1)[:, None] + np.array([-1, 0, 1])).ravel()
+    D2 = sps.csr_matrix((np.tile([1.0, -2.0, 1.0], n - 2) / h**2, (rows, cols)), shape=(n - 2, n))
+    eq = sps.csr_matrix(([1.0, -1.0, 1.0, -1.0, 1.0], ([0, 0, 1, 1, 2], [0, 1, n - 1, n - 2, 0])),
+                        shape=(3, n))  # fmt: skip
+    b_eq = np.array([0.0, 0.0, lanes[0].y_centre])
+    # sharpness: |kappa_{i+1} - kappa_i| / h <= sharpness (a driver steers at a finite rate,
+    # the car's curvature follows with its yaw response: no bang-bang reversal)
+    D3 = ((D2[1:] - D2[:-1]) / h).tocsr()
+    A_y = sps.vstack([A_c, -A_c, D3, -D3]).tocsr()
+    b_y = np.concatenate([hi, -np.asarray(lo), np.full(2 * (n - 3), sharpness)])
+    m_y = A_y.shape[0]
+    one = sps.csr_matrix(np.ones((n - 2, 1)))
+    b_ub = np.concatenate([b_y, np.zeros(2 * (n - 2))])
+    # stage 1: variables (y, t), |y''_i| <= t, minimise t
+    A1 = sps.vstack([
+        sps.hstack([A_y, sps.csr_matrix((m_y, 1))]),
+        sps.hstack([D2, -one]), sps.hstack([-D2, -one]),
+    ]).tocsr()  # fmt: skip
+    c1 = np.zeros(n + 1)
+    c1[-1] = 1.0
+    r1 = linprog(c1, A_ub=A1, b_ub=b_ub, A_eq=sps.hstack([eq, sps.csr_matrix((3, 1))]),
+                 b_eq=b_eq, bounds=[(None, None)] * n + [(0.0, None)], method="highs")  # fmt: skip
+    if r1.status != 0:
+        raise ParameterError(
+            f"cone course: body (front, rear, width) = ({front:g}, {rear:g}, {W:g}) m: no line "
+            "keeps the body inside the lanes; expected a smaller body or margin"
+        )
+    t_max = slack * float(r1.x[-1])
+    # stage 2: variables (y, u), |y''_i| <= u_i <= t_max, minimise sum u_i
+    I2 = sps.identity(n - 2, format="csr")
+    A2 = sps.vstack([
+        sps.hstack([A_y, sps.csr_matrix((m_y, n - 2))]),
+        sps.hstack([D2, -I2]), sps.hstack([-D2, -I2]),
+    ]).tocsr()  # fmt: skip
+    c2 = np.concatenate([np.zeros(n), np.ones(n - 2)])
+    r2 = linprog(c2, A_ub=A2, b_ub=b_ub, A_eq=sps.hstack([eq, sps.csr_matrix((3, n - 2))]),
+                 b_eq=b_eq, bounds=[(None, None)] * n + [(0.0, t_max)] * (n - 2),
+                 method="highs")  # fmt: skip
+    y = r2.x[:n] if r2.status == 0 else r1.x[:n]
+    # the line on x_out: its curvature y'' interpolated linearly between the grid nodes (no
+    # overshoot of the peak, continuous for the driver) and integrated twice from the start
+    d2 = np.concatenate([[0.0], D2 @ y, [0.0]])
+    k_out = np.interp(x_out, x, d2, left=0.0, right=0.0)
+    dx = np.diff(x_out)
+    dy = np.concatenate([[0.0], np.cumsum(0.5 * (k_out[1:] + k_out[:-1]) * dx)])
+    y_out = y[0] + np.concatenate([[0.0], np.cumsum(0.5 * (dy[1:] + dy[:-1]) * dx)])
+    if not _corners_inside(x_out, y_out, dy, lanes, body, [0.0] * len(lanes)):
+        _log.warning("cone course: the line leaves a lane by less than the small-angle error")
+    return np.asarray(y_out)
+
+
+LINE_MARGIN = 0.1
+"""Margin [m] the driver's line keeps between the body and the lane boundaries (a lane with less
+slack: 80 % of it): the trained lane-change driver follows the line within about 0.1 m up to its
+highest passing speed (measured on the planar mid-size car, docs/manoeuvres.md)."""
+
+LINE_SHARPNESS = 0.02
+"""Largest rate of change of the line's curvature along it [1/m^2]: the curvature reverses over
+no less than ``2 kappa_max / 0.02`` (about 2.5 m on ISO 3888-2) -- a finite steering rate."""
 
 
 def _width(func: str, W: float) -> float:
@@ -471,8 +549,9 @@ def iso3888_1(
     cone_spacing: float = 5.0,
     front: float = 2.2,
     rear: float = 2.5,
-    margin: float = 0.25,
+    margin: float = LINE_MARGIN,
     ds: float = 0.25,
+    sharpness: float = LINE_SHARPNESS,
 ) -> ConeCourse:
     """ISO 3888-1 double lane change for a vehicle of width ``vehicle_width`` [m]."""
     W = _width("iso3888_1", vehicle_width)
@@ -486,15 +565,10 @@ def iso3888_1(
         Lane("offset", 45.0, 70.0, y_r + 3.5, y_r + 3.5 + w3),
         Lane("exit", 95.0, 95.0 + exit_length, y_r, y_r + w5),
     )
-    return ConeCourse(
-        "ISO 3888-1",
-        W,
-        lanes,
-        _course_path(
-            lanes, body=(front, rear, W), margin=margin, lead_in=lead_in, run_out=run_out, ds=ds
-        ),
-        cone_spacing,
-    )
+    return _course(
+        "ISO 3888-1", lanes, (front, rear, W), cone_spacing, margin, lead_in, run_out, ds,
+        sharpness,
+    )  # fmt: skip
 
 
 def iso3888_2(
@@ -505,8 +579,9 @@ def iso3888_2(
     cone_spacing: float = 3.0,
     front: float = 2.2,
     rear: float = 2.5,
-    margin: float = 0.25,
+    margin: float = LINE_MARGIN,
     ds: float = 0.25,
+    sharpness: float = LINE_SHARPNESS,
 ) -> ConeCourse:
     """ISO 3888-2 obstacle avoidance (severe lane change) for a vehicle of width ``W`` [m]."""
     W = _width("iso3888_2", vehicle_width)
@@ -520,12 +595,7 @@ def iso3888_2(
         Lane("offset", 25.5, 36.5, y3_r, y3_r + w3),
         Lane("exit", 49.0, 61.0, y_r, y_r + w5),
     )
-    return ConeCourse(
-        "ISO 3888-2",
-        W,
-        lanes,
-        _course_path(
-            lanes, body=(front, rear, W), margin=margin, lead_in=lead_in, run_out=run_out, ds=ds
-        ),
-        cone_spacing,
-    )
+    return _course(
+        "ISO 3888-2", lanes, (front, rear, W), cone_spacing, margin, lead_in, run_out, ds,
+        sharpness,
+    )  # fmt: skip
