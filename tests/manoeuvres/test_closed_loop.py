@@ -77,6 +77,10 @@ def test_iso3888_2_highest_speed_batched(veh) -> None:
     v_pass, v_fail = r.metrics["v_pass"], r.metrics["v_fail"]
     assert v_pass is not None
     assert v_fail is not None
+    # the anticipating driver on the minimum-curvature line: passes up to 54 km/h (measured;
+    # the pure pursuit on cosine transitions passed 49.9 km/h), the line needs 6.7 m/s^2 at
+    # 60 km/h and the driver's error outgrows the 0.1 m margin above 55 km/h
+    assert 52 / 3.6 <= v_pass < 60 / 3.6
     by_v = {round(x["v_set"], 9): x for x in rows}
     assert by_v[round(v_pass, 9)]["passed"]
     assert not by_v[round(v_fail, 9)]["passed"]
