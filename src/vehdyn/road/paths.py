@@ -473,7 +473,6 @@ def _min_curvature_line(
                     hi.append(lane.y_left - m - 0.5 * W)
                     k += 1
     A_c = sps.csr_matrix((cv, (ci, cj)), shape=(k, n))
-    hi = np.asarray(hi)
     rows = np.repeat(np.arange(n - 2), 3)
     cols = (np.arange(1, n - 1)[:, None] + np.array([-1, 0, 1])).ravel()
     D2 = sps.csr_matrix((np.tile([1.0, -2.0, 1.0], n - 2) / h**2, (rows, cols)), shape=(n - 2, n))
@@ -484,7 +483,7 @@ def _min_curvature_line(
     # the car's curvature follows with its yaw response: no bang-bang reversal)
     D3 = ((D2[1:] - D2[:-1]) / h).tocsr()
     A_y = sps.vstack([A_c, -A_c, D3, -D3]).tocsr()
-    b_y = np.concatenate([hi, -np.asarray(lo), np.full(2 * (n - 3), sharpness)])
+    b_y = np.concatenate([np.asarray(hi), -np.asarray(lo), np.full(2 * (n - 3), sharpness)])
     m_y = A_y.shape[0]
     one = sps.csr_matrix(np.ones((n - 2, 1)))
     b_ub = np.concatenate([b_y, np.zeros(2 * (n - 2))])
