@@ -49,6 +49,7 @@ import numpy as np
 from vehdyn.core.errors import VehdynError
 from vehdyn.core.model import Model
 from vehdyn.core.params import is_parameters, param, parameters
+from vehdyn.core.prepare import prepare_blocks
 from vehdyn.core.signals import Signal, SignalLayout, parse_channel
 
 __all__ = ["Block", "Composite", "check_feedthrough", "compose", "registered_compositions"]
@@ -83,6 +84,8 @@ class Block:
     feedthrough: Feedthrough = None
     description: str = ""
     vector_io: bool = False
+    prepare: Callable[[Any], Any] | None = None
+    """Optional derived-parameter hook (:mod:`vehdyn.core.prepare`), kept by compositions."""
 
     def __post_init__(self) -> None:
         if not is_parameters(self.params_type):
@@ -166,6 +169,7 @@ def _from_model(model: Model, feedthrough: Feedthrough) -> Block:
         feedthrough=feedthrough,
         description=model.description,
         vector_io=True,
+        prepare=model.prepare,
     )
 
 
@@ -184,6 +188,7 @@ def _block_model(block: Block, name: str) -> Model:
         if len(block.outputs)
         else None,
         description=block.description,
+        prepare=block.prepare,
     )
 
 
@@ -531,6 +536,7 @@ def _compose(
         rhs=rhs,
         output_fn=output_fn if len(outputs) else None,
         description=description or f"composition of {', '.join(blocks)}",
+        prepare=prepare_blocks(blocks),
     )
     object.__setattr__(model, "blocks", dict(blocks))
     object.__setattr__(model, "_state_slices", state_sl)

@@ -53,6 +53,10 @@ class Model:
     :class:`~vehdyn.SimulationError` naming what left the model's valid range (e.g. a wheel
     travel outside the kinematics tables); :func:`vehdyn.simulate` calls it for single runs with
     ``strict=True``, before the failure check."""
+    prepare: Callable[[Any], Any] | None = None
+    """Optional derived-parameter hook ``p -> Prepared`` (:mod:`vehdyn.core.prepare`): the
+    simulators evaluate it once per run and variant, before the step loop, and pass its result
+    to ``rhs``/``outputs`` in place of ``p``."""
 
     def __post_init__(self) -> None:
         if not is_parameters(self.params_type):

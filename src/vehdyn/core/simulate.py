@@ -12,9 +12,11 @@ Solvers (:mod:`vehdyn.core.solvers`): ``solver=RK4()`` (default), ``Euler()``,
 (:mod:`vehdyn.core.events`): ``stop_when=StopWhen("v", below=0.1)`` or ``Event(fn, ...)``.
 
 Step loop (the speed rule of docs/architecture.md): one ``scan`` over the saved blocks, each an
-inner ``scan`` of ``save_every`` steps; parameter-only work of the right-hand side is evaluated
-once before the loop (:mod:`vehdyn.core.hoist`).  Outputs are evaluated after the loop on the
-saved samples only.
+inner ``scan`` of ``save_every`` steps.  A model's derived parameters (``Model.prepare``,
+:mod:`vehdyn.core.prepare`) are computed once per run inside the traced run (so gradients flow
+through them), and the remaining parameter-only work of the right-hand side is evaluated once
+before the loop (:mod:`vehdyn.core.hoist`).  Outputs are evaluated after the loop on the saved
+samples only.
 
 Divergence: after every saved block the state is checked for NaN/inf.  At the first non-finite
 state the run is frozen at its last finite state and the step and offending states are recorded;
@@ -40,6 +42,7 @@ from vehdyn.core.errors import SimulationError
 from vehdyn.core.hoist import hoist_invariants
 from vehdyn.core.inputs import InputSource, as_input_source
 from vehdyn.core.model import Model
+from vehdyn.core.prepare import prepare_params
 from vehdyn.core.result import SimResult, mark_blowup
 from vehdyn.core.solvers import (
     FixedStepSolver,
@@ -150,6 +153,7 @@ def _make_run(
 
     def run(p: Any, x0: Any, source: InputSource) -> Trajectory:
         x0 = jnp.asarray(x0, dtype=jnp.float64)
+        p = prepare_params(model, p)  # derived parameters: once per run, before the loop
         f, g = _loop_functions(model, p, source, x0, events)
 
         def one_step(carry: tuple, _: Any) -> tuple[tuple, None]:
@@ -255,6 +259,8 @@ def _block_steps(model: Model, solver: FixedStepSolver, grid: TimeGrid) -> Calla
     dt, t0, n = grid.dt, grid.t0, grid.save_every
 
     def run(p: Any, x: Any, k0: Any, source: InputSource) -> Any:
+        p = prepare_params(model, p)
+
         def f(t: Any, y: Any) -> Any:
             return model.rhs(t, y, source(t), p)
 
@@ -407,7 +413,9 @@ def _check_shapes(model: Model, params: Any, x0v: Any, source: InputSource, t0: 
             f"for {', '.join(model.inputs.names) or 'no inputs'}"
         )
     uu = jax.ShapeDtypeStruct((n_u,), jnp.float64)
-    dx = jax.eval_shape(model.rhs, t, x, uu, params)
+    dx = jax.eval_shape(
+        lambda t, x, u, p: model.rhs(t, x, u, prepare_params(model, p)), t, x, uu, params
+    )
     shape = getattr(dx, "shape", None)
     if shape != (model.n_states,):
         raise SimulationError(
@@ -650,6 +658,7 @@ def _reference(
     t_eval = grid.times()
     t_eval[-1] = min(t_eval[-1], t_end)
     n_t, n_x = t_eval.size, model.n_states
+    p = jax.jit(functools.partial(prepare_params, model))(p) if model.prepare else p
     f = jax.jit(lambda t, x: model.rhs(t, x, source(t), p))
     jac = jax.jit(jax.jacfwd(lambda t, x: model.rhs(t, x, source(t), p), argnums=1))
     kwargs: dict[str, Any] = {}

@@ -34,6 +34,7 @@ from vehdyn.core.errors import ConfigError, SimulationError
 from vehdyn.core.integrators import STEPPERS
 from vehdyn.core.model import Model
 from vehdyn.core.params import is_parameters
+from vehdyn.core.prepare import prepare_params
 
 __all__ = ["FORMAT", "CoSimEngine", "Variable", "tunable_parameters"]
 
@@ -92,6 +93,8 @@ def _advance(model: Model, method: str, dt: float) -> Any:
     stepper = STEPPERS[method][0]
 
     def run(p: Any, x: Any, u: Any, t0: Any, k0: Any, n: int) -> Any:
+        p = prepare_params(model, p)  # derived parameters once per call, not in every step
+
         def f(t: Any, y: Any) -> Any:
             return model.rhs(t, y, u, p)
 
@@ -106,7 +109,7 @@ def _advance(model: Model, method: str, dt: float) -> Any:
 @functools.lru_cache(maxsize=16)
 def _outputs(model: Model) -> Any:
     """Jitted ``(t, x, u, p) -> flat outputs`` (one compilation per model)."""
-    return jax.jit(model.evaluate_outputs)
+    return jax.jit(lambda t, x, u, p: model.evaluate_outputs(t, x, u, prepare_params(model, p)))
 
 
 class CoSimEngine:

@@ -36,13 +36,14 @@ enter as generalised forces ``Q_s += F dl/ds`` (virtual work, ``F > 0`` pushes a
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 import jax
 import jax.numpy as jnp
 
 from vehdyn import tire
 from vehdyn.core.multibody import assemble_floating_base, solve_spd
+from vehdyn.core.prepare import Prepared, derived
 from vehdyn.models.vehicle import springs as _springs
 from vehdyn.models.vehicle import twin as _twin
 from vehdyn.models.vehicle.aero import aero_loads
@@ -59,7 +60,7 @@ from vehdyn.models.vehicle.corner import (
 )
 from vehdyn.models.vehicle.params import VehicleParams, per_corner
 
-__all__ = ["N_SPEEDS", "SPEED_NAMES", "evaluate"]
+__all__ = ["N_SPEEDS", "SPEED_NAMES", "VehicleDerived", "evaluate", "prepare", "vehicle_derived"]
 
 N_SPEEDS = 10
 SPEED_NAMES = (
@@ -179,9 +180,40 @@ def static_spring_forces(data: Any) -> Any:
     return jnp.stack(out)
 
 
+class VehicleDerived(NamedTuple):
+    """Quantities of the vehicle data alone (:func:`vehicle_derived`), computed once per run."""
+
+    design_pos: Any  # (4, 3) design wheel-centre positions, chassis axes [m]
+    F_static: Any  # (4,) spring forces carrying the static loads [N]
+    spring_length0: Any  # (4,) spring lengths in the design position [m]
+    arb_angle0: Any  # (4,) anti-roll-bar lever angles in the design position [rad]
+    toe: Any  # (4,) design toe of each corner's axle [rad]
+
+
+def vehicle_derived(d: Any) -> VehicleDerived:
+    """The derived quantities of the vehicle data ``d`` (a pure JAX function of the data)."""
+    geo0 = geometry(d, jnp.zeros(4), jnp.zeros(()))
+    return VehicleDerived(
+        design_pos=design_positions(d),
+        F_static=static_spring_forces(d),
+        spring_length0=geo0.spring_length,
+        arb_angle0=geo0.arb_angle,
+        toe=per_corner(design_toe(d.front.kin), design_toe(d.rear.kin)),
+    )
+
+
+def prepare(p: VehicleParams) -> Prepared:
+    """The vehicle block's derived-parameter hook (:mod:`vehdyn.core.prepare`)."""
+    return Prepared(p, vehicle_derived(p.vehicle))
+
+
 def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> dict[str, Any]:
-    """All derivatives and outputs at state ``x`` and input ``u`` (structured named tuples)."""
+    """All derivatives and outputs at state ``x`` and input ``u`` (structured named tuples).
+
+    ``p`` the parameters or, from the simulators, the prepared parameters (:func:`prepare`).
+    """
     d = p.vehicle
+    dv = derived(p, lambda q: vehicle_derived(q.vehicle))
     road = p.road
     ch = d.chassis
     g = d.g
@@ -199,7 +231,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     geo = k["geo"]
     R = geo.rot
     Rt = jnp.swapaxes(R, -1, -2)
-    p_i = design_positions(d) + geo.r  # (4,3)
+    p_i = dv.design_pos + geo.r  # (4,3)
     v_M = v_b + _cross(w_b, p_i) + k["v_rel"]
     w_c = w_b + k["w_rel"]
 
@@ -293,16 +325,15 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     bump = per_corner(d.front.bump_stop, d.rear.bump_stop)
     rebound = per_corner(d.front.rebound_stop, d.rear.rebound_stop)
     # spring compression from the design length (tables give absolute lengths, struts 0 at s = 0)
-    geo0 = geometry(d, jnp.zeros(4), jnp.zeros(()))
-    u_s = geo0.spring_length - geo.spring_length
+    u_s = dv.spring_length0 - geo.spring_length
     # presets engineer: steel springs carry the static preload plus Eq. (5.32); a
     # level-controlled air spring takes the static load as its levelled state (springs.py)
-    F_spring = _springs.spring_force(spring, u_s, static_spring_forces(d))
+    F_spring = _springs.spring_force(spring, u_s, dv.F_static)
     F_stop = type(bump).force(bump, u_s) - type(rebound).force(rebound, -u_s)
     F_damp = type(damper).force(damper, 0.0, -k["damper_rate"])
     F_elem = F_spring + F_stop
     c_arb = per_corner(d.front.c_arb, d.rear.c_arb)
-    th = geo.arb_angle - geo0.arb_angle
+    th = geo.arb_angle - dv.arb_angle0
     twist_arb = th - th[jnp.array([1, 0, 3, 2])]  # own minus opposite corner of the axle
     M_arb = c_arb * twist_arb
     Q_s = (
@@ -335,8 +366,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     beta = jnp.arctan2(v_b[1], jnp.where(speed > 1e-3, v_b[0], 1.0))
     beta = jnp.where(speed > 1e-3, beta, 0.0)
     ex_w = E[:, :, 0]
-    toe = per_corner(design_toe(d.front.kin), design_toe(d.rear.kin))
-    steer = jnp.arctan2(R[:, 1, 0], R[:, 0, 0]) + SIDE * toe
+    steer = jnp.arctan2(R[:, 1, 0], R[:, 0, 0]) + SIDE * dv.toe
     pa = attach_points
     att_pos = x.r_cg + _rows(pa, A)
     att_vel = _rows(v_b + _cross(w_b, pa), A)
@@ -369,7 +399,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     E_kin = 0.5 * zv @ (M @ zv) + 0.5 * jnp.sum(Th_w * x.wheel_spin**2)
     E_grav = g * (ch.m * x.r_cg[2] + jnp.sum(m_u * r_M_E[:, 2]))
     E_spring = jnp.sum(
-        _springs.spring_potential(spring, u_s, static_spring_forces(d))
+        _springs.spring_potential(spring, u_s, dv.F_static)
         + _stop_potential(u_s, bump) + _stop_potential(-u_s, rebound)
     ) + 0.25 * jnp.sum(c_arb * twist_arb**2)  # fmt: skip
     om_w = w_c + (x.wheel_spin - jnp.sum(w_c * e_y, axis=-1))[:, None] * e_y

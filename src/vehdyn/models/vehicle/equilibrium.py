@@ -22,6 +22,7 @@ import numpy as np
 
 from vehdyn import tire
 from vehdyn.core.errors import SimulationError
+from vehdyn.core.prepare import prepare_params
 from vehdyn.models.vehicle.corner import static_tire_loads
 from vehdyn.models.vehicle.params import VehicleParams, per_corner
 
@@ -95,9 +96,10 @@ def static_equilibrium(
         n_y += 4  # the inner twins' tread deflections (parked: they share the outer ones')
 
     base_j = {k_: jnp.asarray(val, dtype=jnp.float64) for k_, val in base.items()}
+    pp = _prepare(model, p)  # derived parameters once, not in each of the ~400 residuals
 
     def res_fn(yv: Any) -> Any:
-        return _residual(jnp.asarray(yv), base_j, u, p, model, moving)
+        return _residual(jnp.asarray(yv), base_j, u, pp, model, moving)
 
     def assemble_state(yv: Any) -> Any:
         return _assemble(jnp.asarray(yv), base_j, model, moving)
@@ -159,6 +161,9 @@ def _assemble(yv: Any, base: dict[str, Any], model: Any, moving: bool) -> Any:
         if "twin_defl" in st:
             st["twin_defl"] = st["tire_defl"][2:]
     return model.states.pack(st)
+
+
+_prepare = jax.jit(prepare_params, static_argnums=0)
 
 
 @functools.partial(jax.jit, static_argnames=("model", "moving"))

@@ -23,7 +23,7 @@ from vehdyn.core.errors import SimulationError
 from vehdyn.core.inputs import TableInput
 from vehdyn.core.model import Model
 from vehdyn.core.signals import Signal, SignalLayout
-from vehdyn.models.vehicle.dynamics import evaluate
+from vehdyn.models.vehicle.dynamics import evaluate, prepare
 from vehdyn.models.vehicle.params import CORNERS, VehicleParams
 
 __all__ = [
@@ -200,6 +200,7 @@ def vehicle_block(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Bloc
         output_fn=outputs,
         feedthrough=ft,
         description="full 3-D vehicle (section 5.5): 6-DOF chassis, four corners, dynamic TMeasy",
+        prepare=prepare,
     )
 
 
