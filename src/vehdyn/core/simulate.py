@@ -1,6 +1,7 @@
 """Simulation: fixed-step integrators on ``jax.lax.scan``, batches, events and an adaptive reference.
 
-``simulate`` runs one model, ``simulate_batch`` many variants at once (``jax.vmap``), and
+``simulate`` runs one model, ``simulate_batch`` many variants at once (``jax.vmap`` or
+``jax.lax.map``, chosen by :func:`batch_mode_for`), and
 ``make_simulator`` returns the underlying pure function for use inside ``jax.grad`` / ``jax.jit``
 of the user's own code.  Time grid (:class:`~vehdyn.core.solvers.TimeGrid`):
 ``t_k = t0 + k dt``, ``k = 0 .. n_steps`` with ``n_steps = t_end / dt`` (must be an integer
@@ -52,7 +53,14 @@ from vehdyn.core.solvers import (
     resolve_solver,
 )
 
-__all__ = ["Trajectory", "make_simulator", "simulate", "simulate_batch", "time_grid"]
+__all__ = [
+    "Trajectory",
+    "batch_mode_for",
+    "make_simulator",
+    "simulate",
+    "simulate_batch",
+    "time_grid",
+]
 
 REFERENCE_METHODS = {"reference": "DOP853", "reference_radau": "Radau"}
 
@@ -313,6 +321,53 @@ def _refine_failures(
     )
 
 
+BATCH_MODES = ("auto", "vmap", "map")
+MAP_MIN_STATES = 24
+"""``batch_mode="auto"`` on the CPU runs the variants one after the other (``lax.map``) from
+this many states on, else side by side (``jax.vmap``); see :func:`batch_mode_for`."""
+
+
+def batch_mode_for(model: Model, batch_mode: str = "auto") -> str:
+    """The batch mode ``simulate_batch`` uses for ``model``: ``"vmap"`` or ``"map"``.
+
+    ``"auto"`` (measured on the 2-core CPU machine, docs/benchmarks.md, "Batches"): on the CPU a
+    single run's step loop is one kernel (the loop is hoisted below XLA's loop-size threshold,
+    :mod:`vehdyn._xla`); a vmapped batch's loop grows with the batch and runs as one kernel per
+    fusion over the batch axis.  For small models (single-track 4 states: 4x, pitch plane 14
+    states: 2.7x) the wide kernels win, for the 3-D vehicle (37 states, ~250 fusions per
+    right-hand side) one hoisted run after the other is 10x faster per vehicle-step (and
+    compiles in a quarter of the time).  ``MAP_MIN_STATES`` lies between the two measured
+    regimes.  On an accelerator the batch is always vmapped (wide kernels are what it is for).
+    """
+    if batch_mode not in BATCH_MODES:
+        raise SimulationError(
+            f"simulate_batch: batch_mode = {batch_mode!r}, expected one of {', '.join(BATCH_MODES)}"
+        )
+    if batch_mode != "auto":
+        return batch_mode
+    if jax.default_backend() == "cpu" and model.n_states >= MAP_MIN_STATES:
+        return "map"
+    return "vmap"
+
+
+def _map_over(run: Callable[..., Trajectory], axes: tuple[int | None, ...]) -> Callable[..., Any]:
+    """``run`` over the leading axis of the arguments marked in ``axes``, one after the other
+    (``lax.map``: each variant's loop is the single run's loop); results stacked like vmap's."""
+
+    def mapped(*args: Any) -> Any:
+        batched = tuple(a for a, ax in zip(args, axes, strict=True) if ax is not None)
+
+        def one(b: tuple[Any, ...]) -> Any:
+            it = iter(b)
+            return run(
+                *(next(it) if ax is not None else a for a, ax in zip(args, axes, strict=True))
+            )
+
+        return jax.lax.map(one, batched)
+
+    return mapped
+
+
 @functools.lru_cache(maxsize=256)
 def _compiled(
     model: Model,
@@ -320,10 +375,11 @@ def _compiled(
     solver: FixedStepSolver,
     axes: tuple[int | None, int | None, int | None] | None,
     stop_when: tuple[Any, ...],
+    mode: str = "vmap",
 ) -> Callable[..., Trajectory]:
     run = _make_run(model, grid, solver, ev.as_events(model, stop_when or None))
     if axes is not None:
-        run = jax.vmap(run, in_axes=axes)
+        run = _map_over(run, axes) if mode == "map" else jax.vmap(run, in_axes=axes)
     return jax.jit(run)
 
 
@@ -452,10 +508,11 @@ def _run_fixed_step(
     strict: bool,
     stop_key: tuple[Any, ...],
     check: Any = None,
+    mode: str = "vmap",
 ) -> SimResult:
-    """Compiled run (vmapped over ``axes``), exact failure refinement, result wrapping."""
+    """Compiled run (batched over ``axes`` by ``mode``), exact failure refinement, wrapping."""
     try:
-        run = _compiled(model, grid, solver, axes, stop_key)
+        run = _compiled(model, grid, solver, axes, stop_key, mode)
     except TypeError as exc:  # unhashable event objects
         raise SimulationError(f"stop_when: {exc}") from None
     traj = run(params, x0v, source)
@@ -596,8 +653,9 @@ def simulate_batch(
     strict: bool = False,
     stop_when: Any = None,
     stiff_states: tuple[str, ...] | list[str] | None = None,
+    batch_mode: str = "auto",
 ) -> SimResult:
-    """Simulate many variants at once with ``jax.vmap``.
+    """Simulate many variants in one compiled call.
 
     Mark which arguments carry a leading batch axis with ``batch_params`` (e.g. from
     :func:`~vehdyn.stack_params` or a field set to an array), ``batch_x0`` (``x0`` of shape
@@ -605,7 +663,14 @@ def simulate_batch(
     Unmarked arguments are shared by all variants.  Result arrays have shape
     ``(n_batch, n_t, n_channels)``; events are located per variant (``t_event`` is
     ``(n_batch, n_events)``, ``n_valid`` and ``status`` ``(n_batch,)``).
+
+    ``batch_mode``: ``"vmap"`` runs the variants side by side (``jax.vmap``), ``"map"`` one
+    after the other in one compiled loop (``jax.lax.map``), ``"auto"`` (default) chooses by
+    backend and model size (:func:`batch_mode_for`: on the CPU ``"map"`` from
+    ``MAP_MIN_STATES`` = 24 states on).  Both give the same results (up to XLA's rounding
+    choices in the two programs).
     """
+    mode = batch_mode_for(model, batch_mode)
     if not (batch_params or batch_x0 or batch_inputs):
         raise SimulationError(
             "simulate_batch: expected at least one of batch_params, batch_x0, batch_inputs = True"
@@ -639,7 +704,7 @@ def simulate_batch(
         raise SimulationError(f"simulate_batch: batch sizes differ: {sizes}")
     axes = (0 if batch_params else None, 0 if batch_x0 else None, 0 if batch_inputs else None)
     sol.stepper(model)
-    return _run_fixed_step(model, params, x0v, source, grid, sol, axes, strict, stop_key)
+    return _run_fixed_step(model, params, x0v, source, grid, sol, axes, strict, stop_key, mode=mode)
 
 
 def _reference(
