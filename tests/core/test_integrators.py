@@ -103,3 +103,34 @@ def test_unrolled_lu_matches_lapack_with_pivoting() -> None:
         np.testing.assert_allclose(
             solve_lu_small(jnp.asarray(a), jnp.asarray(b)), np.linalg.solve(a, b), rtol=1e-10
         )
+
+
+def test_rolled_rk4_equals_the_unrolled_steps() -> None:
+    import jax
+    import jax.numpy as jnp
+
+    from vehdyn.core.integrators import ROLL_MIN_STATES, rk4_step, rk4_step_rolled
+    from vehdyn.core.solvers import RK4
+
+    # a nonlinear, time-dependent, coupled right-hand side (every stage argument matters)
+    a = jnp.asarray(np.random.default_rng(3).normal(size=(5, 5)))
+
+    def f(t, x):
+        return jnp.tanh(a @ x) * jnp.cos(3.0 * t) - 0.1 * x**3
+
+    x0 = jnp.asarray(np.linspace(-1.0, 1.0, 5))
+
+    def run(step):
+        return jax.jit(
+            lambda x: jax.lax.fori_loop(0, 200, lambda k, y: step(f, 0.01 * k, y, 0.01), x)
+        )
+
+    xr, xu = np.asarray(run(rk4_step_rolled)(x0)), np.asarray(run(rk4_step)(x0))
+    # the same operations in the same order; the two compiled programs may round differently
+    # (XLA's fusion choices): ~1e-16 per step, 200 steps of a contracting system
+    np.testing.assert_allclose(xr, xu, rtol=1e-13, atol=1e-15)
+    assert not np.allclose(xr, x0, atol=1e-3)  # it moved
+    big = type("Big", (), {"n_states": ROLL_MIN_STATES})()
+    small = type("Small", (), {"n_states": ROLL_MIN_STATES - 1})()
+    assert RK4().stepper(big) is rk4_step_rolled
+    assert RK4().stepper(small) is rk4_step

@@ -3,7 +3,8 @@
 Each stepper maps ``(f, t, x, h) -> x_next`` and is pure JAX; :mod:`vehdyn.core.simulate` runs them
 inside ``jax.lax.scan``.
 
-* ``"rk4"`` -- classical explicit Runge-Kutta, order 4.
+* ``"rk4"`` -- classical explicit Runge-Kutta, order 4 (from ``ROLL_MIN_STATES`` states on its
+  four stages run as a loop over one copy of the right-hand side, :func:`rk4_step_rolled`).
 * ``"euler"`` -- explicit Euler, order 1 (for tests and teaching).
 * ``"semi_implicit_euler"`` -- linearly implicit (Rosenbrock-Euler) method, order 1:
   ``x_next = x + h (I - h J)^-1 f(t, x)`` with the Jacobian ``J = df/dx`` from ``jax.jacfwd``.
@@ -26,6 +27,7 @@ __all__ = [
     "STEPPERS",
     "euler_step",
     "rk4_step",
+    "rk4_step_rolled",
     "semi_implicit_euler_step",
     "solve_lu_small",
 ]
@@ -40,6 +42,32 @@ def rk4_step(f: F, t: Any, x: Any, h: Any) -> Any:
     k3 = f(t + 0.5 * h, x + 0.5 * h * k2)
     k4 = f(t + h, x + h * k3)
     return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+ROLL_MIN_STATES = 24
+"""From this many states :class:`~vehdyn.core.solvers.RK4` uses :func:`rk4_step_rolled`."""
+
+_RK4_C = (0.0, 0.5, 0.5, 1.0)
+
+
+def rk4_step_rolled(f: F, t: Any, x: Any, h: Any) -> Any:
+    """:func:`rk4_step` with its four stages as one loop (``lax.scan``) over one copy of ``f``.
+
+    The stage arguments (``x + (c_i h) k_{i-1}``, ``t + c_i h`` with ``c = 0, 1/2, 1/2, 1``)
+    and the final combination are the same operations in the same order as in
+    :func:`rk4_step`, so the results agree to XLA's rounding choices in the two programs.  The
+    compiled program holds one right-hand side instead of four: for the 3-D vehicle it halves
+    XLA's compile time at the same run time (docs/benchmarks.md).
+    """
+    c = jnp.asarray(_RK4_C, dtype=jnp.result_type(x))
+
+    def stage(k: Any, ci: Any) -> tuple[Any, Any]:
+        ch = ci * h
+        k_new = f(t + ch, x + ch * k)
+        return k_new, k_new
+
+    _, ks = jax.lax.scan(stage, jnp.zeros_like(x), c)
+    return x + (h / 6.0) * (ks[0] + 2.0 * ks[1] + 2.0 * ks[2] + ks[3])
 
 
 def euler_step(f: F, t: Any, x: Any, h: Any) -> Any:

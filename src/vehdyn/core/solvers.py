@@ -137,8 +137,11 @@ class RK4(FixedStepSolver):
     order = 4
 
     def stepper(self, model: Any) -> Callable[[Any, Any, Any, Any], Any]:
-        from vehdyn.core.integrators import rk4_step
+        from vehdyn.core.integrators import ROLL_MIN_STATES, rk4_step, rk4_step_rolled
 
+        # large right-hand sides: the stages as a loop (one copy of the RHS to compile)
+        if getattr(model, "n_states", 0) >= ROLL_MIN_STATES:
+            return rk4_step_rolled
         return rk4_step
 
 
