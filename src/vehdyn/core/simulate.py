@@ -322,7 +322,7 @@ def _refine_failures(
 
 
 BATCH_MODES = ("auto", "vmap", "map")
-MAP_MIN_STATES = 24
+MAP_MIN_STATES = 16
 """``batch_mode="auto"`` on the CPU runs the variants one after the other (``lax.map``) from
 this many states on, else side by side (``jax.vmap``); see :func:`batch_mode_for`."""
 
@@ -330,14 +330,14 @@ this many states on, else side by side (``jax.vmap``); see :func:`batch_mode_for
 def batch_mode_for(model: Model, batch_mode: str = "auto") -> str:
     """The batch mode ``simulate_batch`` uses for ``model``: ``"vmap"`` or ``"map"``.
 
-    ``"auto"`` (measured on the 2-core CPU machine, docs/benchmarks.md, "Batches"): on the CPU a
-    single run's step loop is one kernel (the loop is hoisted below XLA's loop-size threshold,
-    :mod:`vehdyn._xla`); a vmapped batch's loop grows with the batch and runs as one kernel per
-    fusion over the batch axis.  For small models (single-track 4 states: 4x, pitch plane 14
-    states: 2.7x) the wide kernels win, for the 3-D vehicle (37 states, ~250 fusions per
-    right-hand side) one hoisted run after the other is 10x faster per vehicle-step (and
-    compiles in a quarter of the time).  ``MAP_MIN_STATES`` lies between the two measured
-    regimes.  On an accelerator the batch is always vmapped (wide kernels are what it is for).
+    ``"auto"`` (measured on the 2-core CPU machine under load, docs/benchmarks.md, "Batch
+    mode"): on the CPU a single run's step loop is one kernel (hoisted below XLA's loop-size
+    threshold, :mod:`vehdyn._xla`); a vmapped batch's loop grows with the batch and runs one
+    kernel per fusion over the batch axis.  Per vehicle-step, vmap was 2.6x faster than map for
+    the 4-state single-track model, map 1.6x faster for the pitch plane (16 and 23 states) and
+    3.7x for the 3-D vehicle (37 states), and compiled faster.  ``MAP_MIN_STATES`` is the
+    smallest measured size at which map won.  On an accelerator the batch is always vmapped
+    (wide kernels are what it is for).
     """
     if batch_mode not in BATCH_MODES:
         raise SimulationError(
@@ -667,7 +667,7 @@ def simulate_batch(
     ``batch_mode``: ``"vmap"`` runs the variants side by side (``jax.vmap``), ``"map"`` one
     after the other in one compiled loop (``jax.lax.map``), ``"auto"`` (default) chooses by
     backend and model size (:func:`batch_mode_for`: on the CPU ``"map"`` from
-    ``MAP_MIN_STATES`` = 24 states on).  Both give the same results (up to XLA's rounding
+    ``MAP_MIN_STATES`` = 16 states on).  Both give the same results (up to XLA's rounding
     choices in the two programs).
     """
     mode = batch_mode_for(model, batch_mode)
