@@ -7,7 +7,8 @@ whether every ``while`` was hoisted into one kernel), the cost of one right-hand
 (``cost_analysis`` with the parameter-only work hoisted, as in the simulator), a batch of
 variants (front spring rate; wall clock) by ``jax.vmap`` and, for comparison, by ``lax.map``
 (one variant after the other, each loop one kernel), and the compile time cold and from JAX's
-persistent cache (two child processes sharing a fresh cache folder).
+persistent cache (two child processes sharing a fresh cache folder).  Last, the mid-size
+car (``midsize_fwd``: axle tables, dynamic tires) 10 s on two random tracks (:func:`midsize_rows`).
 """
 
 from __future__ import annotations
@@ -37,6 +38,60 @@ def _setup() -> tuple[Any, Any, Any, Any]:
     eq = veh.static_equilibrium(m, p, v=20.0)
     src = veh.input_table(m, [0.0, 100.0], M_drive=22.0)
     return m, p, np.asarray(eq["x0"]), src
+
+
+def _setup_midsize(t_end: float) -> tuple[Any, Any, Any, Any]:
+    """``midsize_fwd`` (axle tables, dynamic TMeasy tires) straight ahead at 20 m/s on two
+    coherent random tracks of ISO 8608 class B (Eq. (6.9), w = 2), the roughness faded in over
+    the first 30 m; front drive torque ~ the rolling resistance."""
+    from vehdyn.models.vehicle.corner import half_track
+    from vehdyn.road.psd import RoughnessPSD
+    from vehdyn.road.random import random_parallel_tracks
+
+    m = veh.MODEL
+    data = veh.load_vehicle("midsize_fwd")
+    track = float(half_track(data.front.kin) + half_track(data.rear.kin))
+    lead, v = 20.0, 20.0
+    r = random_parallel_tracks(RoughnessPSD.from_iso("B"), length=v * t_end + 60.0 + lead,
+                               spacing=0.1, track_width=track, seed=8608)  # fmt: skip
+    x = np.arange(np.size(r.z_left)) * 0.1
+    fade = np.clip(x / 30.0, 0.0, 1.0) ** 2 * (3.0 - 2.0 * np.clip(x / 30.0, 0.0, 1.0))
+    road = r.replace(x0=-lead, z_left=np.asarray(r.z_left) * fade,
+                     z_right=np.asarray(r.z_right) * fade)  # fmt: skip
+    p = veh.vehicle_params(data, road=road)
+    drive = np.array([45.0, 45.0, 0.0, 0.0])
+    eq = veh.static_equilibrium(m, p, v=v, inputs={"M_drive": drive})
+    src = veh.input_table(m, [0.0, 100.0], M_drive=drive)
+    return m, p, np.asarray(eq["x0"]), src
+
+
+def midsize_rows(quick: bool) -> list[dict[str, Any]]:
+    """RTF of the mid-size car on the random tracks (issue 13: >= 500), CPU time."""
+    t_end = 2.0 if quick else 10.0
+    m, p, x0, src = _setup_midsize(t_end)
+    sim = jax.jit(make_simulator(m, t_end=t_end, dt=1e-3, save_every=100))
+    t0 = time.perf_counter()
+    compiled = sim.lower(p, x0, src).compile()
+    t_compile = time.perf_counter() - t0
+    res = block(compiled(p, x0, src))
+    if not bool(np.all(np.isfinite(np.asarray(res.x)))):
+        raise RuntimeError("bench_vehicle: the mid-size car diverged on the random road")
+    warm = best_cpu_time(lambda: compiled(p, x0, src).x, repeat=3, min_time=0.0)
+    return [
+        {
+            "kind": "simulation",
+            "model": "vehicle midsize_fwd 3-D, axle tables, ISO 8608 class B tracks (RK4)",
+            "states": len(m.states),
+            "steps": round(t_end / 1e-3),
+            "compile_s": t_compile,
+            "warm_s": warm,
+            "rtf": t_end / warm,
+            "target_rtf": 500,
+            "batch": 0,
+            "batch_steps_per_s": None,
+            "target_batch": None,
+        }
+    ]
 
 
 def loop_report(compiled: Any) -> dict[str, Any]:
@@ -156,6 +211,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
         metric_row("vehicle", "bytes accessed per right-hand side", cost["bytes"], "B"),
         metric_row("vehicle", "fusions per right-hand side", cost["fusions"], "-"),
     ]  # fmt: skip
+    rows += midsize_rows(quick)
     if not quick:
         cold, cached = cache_times()
         rows += [
