@@ -1,6 +1,7 @@
 """Simulation: fixed-step integrators on ``jax.lax.scan``, batches, events and an adaptive reference.
 
-``simulate`` runs one model, ``simulate_batch`` many variants at once (``jax.vmap``), and
+``simulate`` runs one model, ``simulate_batch`` many variants at once (``jax.vmap`` or
+``jax.lax.map``, chosen by :func:`batch_mode_for`), and
 ``make_simulator`` returns the underlying pure function for use inside ``jax.grad`` / ``jax.jit``
 of the user's own code.  Time grid (:class:`~vehdyn.core.solvers.TimeGrid`):
 ``t_k = t0 + k dt``, ``k = 0 .. n_steps`` with ``n_steps = t_end / dt`` (must be an integer
@@ -12,9 +13,11 @@ Solvers (:mod:`vehdyn.core.solvers`): ``solver=RK4()`` (default), ``Euler()``,
 (:mod:`vehdyn.core.events`): ``stop_when=StopWhen("v", below=0.1)`` or ``Event(fn, ...)``.
 
 Step loop (the speed rule of docs/architecture.md): one ``scan`` over the saved blocks, each an
-inner ``scan`` of ``save_every`` steps; parameter-only work of the right-hand side is evaluated
-once before the loop (:mod:`vehdyn.core.hoist`).  Outputs are evaluated after the loop on the
-saved samples only.
+inner ``scan`` of ``save_every`` steps.  A model's derived parameters (``Model.prepare``,
+:mod:`vehdyn.core.prepare`) are computed once per run inside the traced run (so gradients flow
+through them), and the remaining parameter-only work of the right-hand side is evaluated once
+before the loop (:mod:`vehdyn.core.hoist`).  Outputs are evaluated after the loop on the saved
+samples only.
 
 Divergence: after every saved block the state is checked for NaN/inf.  At the first non-finite
 state the run is frozen at its last finite state and the step and offending states are recorded;
@@ -40,6 +43,7 @@ from vehdyn.core.errors import SimulationError
 from vehdyn.core.hoist import hoist_invariants
 from vehdyn.core.inputs import InputSource, as_input_source
 from vehdyn.core.model import Model
+from vehdyn.core.prepare import prepare_params
 from vehdyn.core.result import SimResult, mark_blowup
 from vehdyn.core.solvers import (
     FixedStepSolver,
@@ -49,7 +53,14 @@ from vehdyn.core.solvers import (
     resolve_solver,
 )
 
-__all__ = ["Trajectory", "make_simulator", "simulate", "simulate_batch", "time_grid"]
+__all__ = [
+    "Trajectory",
+    "batch_mode_for",
+    "make_simulator",
+    "simulate",
+    "simulate_batch",
+    "time_grid",
+]
 
 REFERENCE_METHODS = {"reference": "DOP853", "reference_radau": "Radau"}
 
@@ -150,6 +161,7 @@ def _make_run(
 
     def run(p: Any, x0: Any, source: InputSource) -> Trajectory:
         x0 = jnp.asarray(x0, dtype=jnp.float64)
+        p = prepare_params(model, p)  # derived parameters: once per run, before the loop
         f, g = _loop_functions(model, p, source, x0, events)
 
         def one_step(carry: tuple, _: Any) -> tuple[tuple, None]:
@@ -255,6 +267,8 @@ def _block_steps(model: Model, solver: FixedStepSolver, grid: TimeGrid) -> Calla
     dt, t0, n = grid.dt, grid.t0, grid.save_every
 
     def run(p: Any, x: Any, k0: Any, source: InputSource) -> Any:
+        p = prepare_params(model, p)
+
         def f(t: Any, y: Any) -> Any:
             return model.rhs(t, y, source(t), p)
 
@@ -307,6 +321,53 @@ def _refine_failures(
     )
 
 
+BATCH_MODES = ("auto", "vmap", "map")
+MAP_MIN_STATES = 16
+"""``batch_mode="auto"`` on the CPU runs the variants one after the other (``lax.map``) from
+this many states on, else side by side (``jax.vmap``); see :func:`batch_mode_for`."""
+
+
+def batch_mode_for(model: Model, batch_mode: str = "auto") -> str:
+    """The batch mode ``simulate_batch`` uses for ``model``: ``"vmap"`` or ``"map"``.
+
+    ``"auto"`` (measured on the 2-core CPU machine under load, docs/benchmarks.md, "Batch
+    mode"): on the CPU a single run's step loop is one kernel (hoisted below XLA's loop-size
+    threshold, :mod:`vehdyn._xla`); a vmapped batch's loop grows with the batch and runs one
+    kernel per fusion over the batch axis.  Per vehicle-step, vmap was 2.6x faster than map for
+    the 4-state single-track model, map 1.6x faster for the pitch plane (16 and 23 states) and
+    3.7x for the 3-D vehicle (37 states), and compiled faster.  ``MAP_MIN_STATES`` is the
+    smallest measured size at which map won.  On an accelerator the batch is always vmapped
+    (wide kernels are what it is for).
+    """
+    if batch_mode not in BATCH_MODES:
+        raise SimulationError(
+            f"simulate_batch: batch_mode = {batch_mode!r}, expected one of {', '.join(BATCH_MODES)}"
+        )
+    if batch_mode != "auto":
+        return batch_mode
+    if jax.default_backend() == "cpu" and model.n_states >= MAP_MIN_STATES:
+        return "map"
+    return "vmap"
+
+
+def _map_over(run: Callable[..., Trajectory], axes: tuple[int | None, ...]) -> Callable[..., Any]:
+    """``run`` over the leading axis of the arguments marked in ``axes``, one after the other
+    (``lax.map``: each variant's loop is the single run's loop); results stacked like vmap's."""
+
+    def mapped(*args: Any) -> Any:
+        batched = tuple(a for a, ax in zip(args, axes, strict=True) if ax is not None)
+
+        def one(b: tuple[Any, ...]) -> Any:
+            it = iter(b)
+            return run(
+                *(next(it) if ax is not None else a for a, ax in zip(args, axes, strict=True))
+            )
+
+        return jax.lax.map(one, batched)
+
+    return mapped
+
+
 @functools.lru_cache(maxsize=256)
 def _compiled(
     model: Model,
@@ -314,10 +375,11 @@ def _compiled(
     solver: FixedStepSolver,
     axes: tuple[int | None, int | None, int | None] | None,
     stop_when: tuple[Any, ...],
+    mode: str = "vmap",
 ) -> Callable[..., Trajectory]:
     run = _make_run(model, grid, solver, ev.as_events(model, stop_when or None))
     if axes is not None:
-        run = jax.vmap(run, in_axes=axes)
+        run = _map_over(run, axes) if mode == "map" else jax.vmap(run, in_axes=axes)
     return jax.jit(run)
 
 
@@ -407,7 +469,9 @@ def _check_shapes(model: Model, params: Any, x0v: Any, source: InputSource, t0: 
             f"for {', '.join(model.inputs.names) or 'no inputs'}"
         )
     uu = jax.ShapeDtypeStruct((n_u,), jnp.float64)
-    dx = jax.eval_shape(model.rhs, t, x, uu, params)
+    dx = jax.eval_shape(
+        lambda t, x, u, p: model.rhs(t, x, u, prepare_params(model, p)), t, x, uu, params
+    )
     shape = getattr(dx, "shape", None)
     if shape != (model.n_states,):
         raise SimulationError(
@@ -444,10 +508,11 @@ def _run_fixed_step(
     strict: bool,
     stop_key: tuple[Any, ...],
     check: Any = None,
+    mode: str = "vmap",
 ) -> SimResult:
-    """Compiled run (vmapped over ``axes``), exact failure refinement, result wrapping."""
+    """Compiled run (batched over ``axes`` by ``mode``), exact failure refinement, wrapping."""
     try:
-        run = _compiled(model, grid, solver, axes, stop_key)
+        run = _compiled(model, grid, solver, axes, stop_key, mode)
     except TypeError as exc:  # unhashable event objects
         raise SimulationError(f"stop_when: {exc}") from None
     traj = run(params, x0v, source)
@@ -588,8 +653,9 @@ def simulate_batch(
     strict: bool = False,
     stop_when: Any = None,
     stiff_states: tuple[str, ...] | list[str] | None = None,
+    batch_mode: str = "auto",
 ) -> SimResult:
-    """Simulate many variants at once with ``jax.vmap``.
+    """Simulate many variants in one compiled call.
 
     Mark which arguments carry a leading batch axis with ``batch_params`` (e.g. from
     :func:`~vehdyn.stack_params` or a field set to an array), ``batch_x0`` (``x0`` of shape
@@ -597,7 +663,14 @@ def simulate_batch(
     Unmarked arguments are shared by all variants.  Result arrays have shape
     ``(n_batch, n_t, n_channels)``; events are located per variant (``t_event`` is
     ``(n_batch, n_events)``, ``n_valid`` and ``status`` ``(n_batch,)``).
+
+    ``batch_mode``: ``"vmap"`` runs the variants side by side (``jax.vmap``), ``"map"`` one
+    after the other in one compiled loop (``jax.lax.map``), ``"auto"`` (default) chooses by
+    backend and model size (:func:`batch_mode_for`: on the CPU ``"map"`` from
+    ``MAP_MIN_STATES`` = 16 states on).  Both give the same results (up to XLA's rounding
+    choices in the two programs).
     """
+    mode = batch_mode_for(model, batch_mode)
     if not (batch_params or batch_x0 or batch_inputs):
         raise SimulationError(
             "simulate_batch: expected at least one of batch_params, batch_x0, batch_inputs = True"
@@ -631,7 +704,7 @@ def simulate_batch(
         raise SimulationError(f"simulate_batch: batch sizes differ: {sizes}")
     axes = (0 if batch_params else None, 0 if batch_x0 else None, 0 if batch_inputs else None)
     sol.stepper(model)
-    return _run_fixed_step(model, params, x0v, source, grid, sol, axes, strict, stop_key)
+    return _run_fixed_step(model, params, x0v, source, grid, sol, axes, strict, stop_key, mode=mode)
 
 
 def _reference(
@@ -650,6 +723,7 @@ def _reference(
     t_eval = grid.times()
     t_eval[-1] = min(t_eval[-1], t_end)
     n_t, n_x = t_eval.size, model.n_states
+    p = jax.jit(functools.partial(prepare_params, model))(p) if model.prepare else p
     f = jax.jit(lambda t, x: model.rhs(t, x, source(t), p))
     jac = jax.jit(jax.jacfwd(lambda t, x: model.rhs(t, x, source(t), p), argnums=1))
     kwargs: dict[str, Any] = {}
