@@ -36,7 +36,7 @@ from jax.typing import ArrayLike
 from vehdyn.core.frames import rotation_from_vector
 from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.kinematics.geometry import unit
-from vehdyn.kinematics.solver import CLOSURE_TOL, KinematicsError, newton
+from vehdyn.kinematics.solver import CLOSURE_TOL, KinematicsError, newton, quick_jit
 from vehdyn.kinematics.steering import SteeringResult, _finish
 
 __all__ = [
@@ -209,7 +209,7 @@ def _sweep_one(p: BusSteeringParams, delta_l: Array) -> tuple[Array, Array, Arra
     return ang, d_ang, bus_steering_residual(p, dh, z)
 
 
-_sweep = jax.jit(jax.vmap(_sweep_one, in_axes=(None, 0)))
+_sweep = quick_jit(jax.vmap(_sweep_one, in_axes=(None, 0)))
 
 
 def link_transmission(

@@ -33,6 +33,7 @@ from vehdyn.core.frames import rotation_from_vector, unskew
 
 __all__ = [
     "CLOSURE_TOL",
+    "COMPILER_OPTIONS",
     "KinematicsError",
     "Mechanism",
     "carrier_point",
@@ -40,12 +41,47 @@ __all__ = [
     "check_closure",
     "check_design",
     "newton",
+    "quick_jit",
     "solve_pose",
     "twist",
 ]
 
 CLOSURE_TOL = 1e-10
 """Residual [m] below which a loop counts as closed (the tests' acceptance limit)."""
+
+
+COMPILER_OPTIONS: dict[str, Any] = {
+    "xla_cpu_use_fusion_emitters": False,
+    "xla_backend_optimization_level": 0,
+}
+"""XLA options for the kinematic sweeps' compilations on the CPU backend (:func:`quick_jit`):
+XLA:CPU's classic loop emitters at LLVM ``-O0`` compile a mechanism's sweep in about 0.4 of
+the default time; the compiled sweep runs up to 2x slower (milliseconds), and its values agree
+with the default compilation to a few 1e-15 (docs/benchmarks.md, "Kinematics compilation").
+``vehdyn.kinematics.solver.COMPILER_OPTIONS = {}`` restores XLA's defaults (the next sweep
+compiles anew)."""
+
+
+def quick_jit(fun: Callable[..., Any], **jit_kwargs: Any) -> Callable[..., Any]:
+    """``jax.jit(fun, **jit_kwargs)``, compiled with :data:`COMPILER_OPTIONS` on the CPU backend.
+
+    The jitted function is made on the first call (the backend is known only then) and kept
+    per option set; other backends compile with their defaults (the options are XLA:CPU's).
+    """
+    made: dict[str, Callable[..., Any]] = {}
+
+    def call(*args: Any, **kwargs: Any) -> Any:
+        opts = COMPILER_OPTIONS if jax.default_backend() == "cpu" else {}
+        key = repr(sorted(opts.items()))
+        fn = made.get(key)
+        if fn is None:
+            fn = jax.jit(fun, compiler_options=dict(opts) or None, **jit_kwargs)
+            made[key] = fn
+        return fn(*args, **kwargs)
+
+    call.__doc__ = fun.__doc__
+    call.__wrapped__ = fun  # type: ignore[attr-defined]
+    return call
 
 
 class KinematicsError(SimulationError):

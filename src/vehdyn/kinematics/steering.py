@@ -30,7 +30,7 @@ from jax.typing import ArrayLike
 
 from vehdyn.core.params import ParamsBase, param, parameters
 from vehdyn.kinematics.geometry import ackermann_outer_angle
-from vehdyn.kinematics.solver import newton
+from vehdyn.kinematics.solver import newton, quick_jit
 from vehdyn.kinematics.suspensions import mirror
 from vehdyn.kinematics.sweep import SweepResult, sweep_rack
 
@@ -183,7 +183,7 @@ def trapezoid_angle(p: TrapezoidParams, delta_left: ArrayLike) -> Array:
     return d2[0]
 
 
-_trapezoid_sweep = jax.jit(jax.vmap(trapezoid_angle, in_axes=(None, 0)))
+_trapezoid_sweep = quick_jit(jax.vmap(trapezoid_angle, in_axes=(None, 0)))
 """Compiled once: the parameters are traced arguments, not constants."""
 
 
@@ -260,7 +260,7 @@ def lever_arm_angles(p: LeverArmParams, delta_g: ArrayLike) -> Array:
     return jnp.stack(out)
 
 
-_lever_arm_sweep = jax.jit(jax.vmap(lever_arm_angles, in_axes=(None, 0)))
+_lever_arm_sweep = quick_jit(jax.vmap(lever_arm_angles, in_axes=(None, 0)))
 
 
 def lever_arm_steering(p: LeverArmParams, max_lever: float, *, n: int = 41) -> SteeringResult:

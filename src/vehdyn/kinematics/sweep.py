@@ -42,7 +42,6 @@ as ``anti=`` to :func:`sweep_travel`, or add them to a finished sweep with
 from __future__ import annotations
 
 import dataclasses
-from functools import partial
 from typing import Any
 
 import jax
@@ -60,6 +59,7 @@ from vehdyn.kinematics.solver import (
     check_closure,
     check_design,
     newton,
+    quick_jit,
     twist,
 )
 from vehdyn.kinematics.suspensions import ARM_KINDS, design_axis, mechanism_for
@@ -218,8 +218,7 @@ SWEEP_CHUNK = 32
 (travel, rack) of a suspension type share one compilation."""
 
 
-@partial(jax.jit, static_argnums=(0,))
-def _sweep_chunk(
+def _sweep_chunk_impl(
     mech: Mechanism,
     hp: Any,
     q_start: Array,
@@ -249,6 +248,9 @@ def _sweep_chunk(
     q_last, out = jax.lax.scan(point, q_start, (xs, restart))
     jac0 = jax.jacfwd(lambda q: mech.residual(q, hp, jnp.zeros(mech.n_travel), 0.0))(jnp.zeros(6))
     return q_last, out, jac0
+
+
+_sweep_chunk = quick_jit(_sweep_chunk_impl, static_argnums=(0,))
 
 
 def unlabelled(hp: Any) -> Any:
