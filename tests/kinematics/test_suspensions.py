@@ -316,3 +316,22 @@ def test_twist_beam_modes() -> None:
     assert np.max(np.abs(cambered["toe"] - float(hp.toe0))) < 1.5 * np.max(np.abs(phi)) * 0.017
     roll = builtin_sweep("compact_rear_twist_beam")
     assert np.ptp(roll["camber"]) > 0.05  # about 3 deg over ±80 mm of opposite travel
+
+
+@pytest.mark.slow
+def test_compiler_options_keep_the_channels(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The sweeps' XLA options (``solver.COMPILER_OPTIONS``) change rounding only: the same
+    sweep compiled with XLA's defaults agrees channel by channel."""
+    from vehdyn.kinematics import solver
+
+    hp = builtin("sedan_rear_semi_trailing_arm")
+    fast = sweep_travel(hp, TRAVEL)
+    monkeypatch.setattr(solver, "COMPILER_OPTIONS", {})
+    default = sweep_travel(hp, TRAVEL)
+    for name in fast.channels:
+        scale = max(float(np.max(np.abs(default[name]))), 1.0)
+        # other instruction selection and no fused multiply-adds at -O0: a few ulps per
+        # operation (measured <= 4e-15 absolute on the built-in axles, channels of order
+        # 0.01-1 m or rad); 1e-12 leaves a margin of ~100x without hiding a wrong compilation
+        np.testing.assert_allclose(fast[name], default[name], rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(fast.pose, default.pose, rtol=0, atol=1e-12)
