@@ -487,7 +487,7 @@ def vehicle_table_refs() -> list[dict[str, Any]]:
     for name in list_presets().get("vehicle", []):
         raw = load_yaml(presets_root() / "vehicle" / f"{name}.yaml")
         for axle in ("front", "rear"):
-            kin = raw["params"][axle]["kin"]
+            kin = raw["params"].get(axle, {}).get("kin")  # a derived preset may not set it
             if isinstance(kin, dict) and "axle_table" in kin and kin not in refs:
                 refs.append(dict(kin))
     return refs

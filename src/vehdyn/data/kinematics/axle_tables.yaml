@@ -24,6 +24,10 @@ presets:
       link_point: [-0.05, 0.68, 0.30]
   sedan_rear:
     hardpoints: sedan_rear_semi_trailing_arm
+  sedan_rear_trailing_arm:
+    hardpoints: sedan_rear_trailing_arm
+  sedan_rear_single_wishbone:
+    hardpoints: sedan_rear_single_wishbone
   compact_front:
     hardpoints: compact_front_mcpherson
     steering: compact_rack_and_pinion

@@ -1,0 +1,24 @@
+type: ArmHardpoints
+provenance: >-
+  The semi-trailing arm sedan_rear_semi_trailing_arm turned into a trailing arm, as section 6.3
+  of the notes does it ("by accordingly changed data this axle can easily be transformed into a
+  trailing arm or a single wishbone"): the arm axis turned in plan view about the outer pivot
+  (0.35, 0.52, 0.25) until it lies along y (pivot_a moved from (0.25, 0.15) to (0.35, 0.15)).
+  The vehdyn developers' own choice, not in the notes: the spring and damper seats moved along
+  x by 53.1 mm and 37.4 mm so that the spring and damper ratios at the design position stay
+  those of the semi-trailing arm (0.796, 1.124), i.e. the same wheel rates -- the variants
+  differ in the kinematics (roll centre, camber, toe), not in the springing.  Left corner,
+  frame: origin on the ground below the rear-axle centre, x forward, y left, z up; design
+  position; metres and radians.
+params:
+  pivot_a: [0.35, 0.15, 0.25]
+  pivot_b: [0.35, 0.52, 0.25]
+  wheel_center: [0.0, 0.74, 0.30]
+  spring_body: [0.0331, 0.50, 0.55]
+  spring_arm: [0.0731, 0.50, 0.22]
+  damper_body: [-0.0626, 0.62, 0.62]
+  damper_arm: [-0.0426, 0.63, 0.22]
+  toe0: 0.002
+  camber0: -0.01
+  r_static: 0.30
+  kind: trailing_arm
