@@ -133,11 +133,14 @@ def test_every_chapter_lists_what_it_does_not_reproduce(chapter, tmp_path):
 
 def test_chapter6_rows_and_cli_summary(tmp_path, capsys, monkeypatch):
     from vehdyn.cli.main import main
-    from vehdyn.textbook import ch6_handling
+    from vehdyn.textbook import ch6_axles, ch6_coach, ch6_handling
 
-    # the 3-D vehicle runs of 6.1 (three compiles of minutes) are tested in
-    # tests/textbook/test_ch6_handling.py; here the random-road rows and the summary line
+    # the 3-D vehicle runs of 6.1-6.3 (compiles of minutes) are tested in
+    # tests/textbook/test_ch6_handling.py and test_ch6_coach_axles.py; here the random-road
+    # rows, the coach's Table 6.1 echo rows and the summary line
     monkeypatch.setattr(ch6_handling, "reproduce", lambda rep: None)
+    monkeypatch.setattr(ch6_axles, "reproduce", lambda rep: None)
+    monkeypatch.setattr(ch6_coach, "reproduce", ch6_coach._table_6_1)
     out = tmp_path / "f6"
     assert main(["figures", "--chapter", "6", "--out", str(out)]) == 0
     with (out / "reproduction.csv").open() as fh:
@@ -149,6 +152,7 @@ def test_chapter6_rows_and_cli_summary(tmp_path, capsys, monkeypatch):
     assert kinds["mean square, Eq. (6.8), band 0.063-62.8 rad/m"] == "identity"
     assert kinds["mean value, Eq. (6.3)"] == "identity"
     assert kinds["fitted waviness w"] == "computed"
+    assert kinds["6.2.1 Table 6.1, laden coach: Theta_xz"] == "input"
     n_computed = sum(k == "computed" for k in kinds.values())
     first = capsys.readouterr().out.splitlines()[0]
     assert first.startswith(f"chapter 6: {n_computed} numbers reproduced (computed;")

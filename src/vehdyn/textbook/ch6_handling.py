@@ -38,17 +38,10 @@ NOT_REPRODUCED = (
         "Fig. 6.5: the notes' roads and driver -- three roads of the notes' S0 range (1e-6, "
         "10e-6, 100e-6 m^3, w = 2) and vehdyn's lane-keeping driver"
     ),
-    (
-        "6.2: the coach of Table 6.1, Figs. 6.6-6.8, lift-off at a_y = 0.4 g / 0.35 g, roll angle "
-        "laden 50 % larger (no coach preset yet)"
-    ),
-    (
-        "6.3: three rear axles, Figs. 6.9, 6.10 (only the semi-trailing arm exists as an axle "
-        "table of the mid-size car; single wishbone and trailing arm are not built)"
-    ),
     "6.1.1: front-driven vehicles cannot relieve the front axle at will (no FWD run made)",
 )
-"""Printed figures and numbers of 6.1-6.3 that vehdyn does not reproduce."""
+"""Printed figures and numbers of 6.1 that vehdyn does not reproduce (6.2: ``ch6_coach``, 6.3:
+``ch6_axles``)."""
 
 
 def _at(ch: dict[str, np.ndarray], name: str, a_y: float) -> float:
