@@ -235,20 +235,20 @@ def _step_steer(rep: Reproduction) -> None:
                 "after the start of the step",
                 computed=lo[0] - T_START, unit="s", kind="computed", source=src,
             )  # fmt: skip
-    e, f = m["empty"], m["laden"]
+    e, la = m["empty"], m["laden"]
     rep.add(
-        "6.2.4 steady roll angle, laden / empty", computed=f["roll"].steady / e["roll"].steady,
+        "6.2.4 steady roll angle, laden / empty", computed=la["roll"].steady / e["roll"].steady,
         unit="-", kind="computed", source=src, reference=1.5,
     )  # fmt: skip
     rep.add(
         "6.2.4 steady lateral acceleration, laden / empty",
-        computed=f["a_y"].steady / e["a_y"].steady, unit="-", kind="computed", source=src,
+        computed=la["a_y"].steady / e["a_y"].steady, unit="-", kind="computed", source=src,
         reference="about 1 (comparable values)",
     )  # fmt: skip
     for n in ("a_y", "yaw_rate", "beta"):
         rep.add(
             f"6.2.4 overshoot of {n}, laden minus empty", unit="percentage points",
-            computed=100.0 * (f[n].overshoot - e[n].overshoot), kind="computed", source=src,
+            computed=100.0 * (la[n].overshoot - e[n].overshoot), kind="computed", source=src,
             reference="> 0 (the laden coach is not damped as well: higher exceeds)",
         )  # fmt: skip
     rep.save_figure(
