@@ -324,5 +324,5 @@ def _cornering(rep: Reproduction) -> None:
 def reproduce(rep: Reproduction) -> None:
     _table_6_1(rep)
     _roll_steer(rep)
-    _cornering(rep)
     _step_steer(rep)
+    _cornering(rep)
