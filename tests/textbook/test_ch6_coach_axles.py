@@ -195,6 +195,15 @@ def test_fig_6_9_roll_support_of_the_three_arms(tmp_path) -> None:
         "(1): roll-centre height share"
     ]
     assert 0.0 < float(share["computed"]) < 1.0
+    cam = {
+        v: float(rows[f"6.3 rear outer wheel's camber to the road per body roll, {v}"]["computed"])
+        for v in ch6_axles.AXLES
+    }
+    # trailing arm: the wheel rolls with the body (axis along y: no camber gain; 1 %)
+    assert cam["trailing arm"] == pytest.approx(1.0, abs=0.01)
+    # NOT_REPRODUCED quotes these to two digits
+    assert cam["semi-trailing arm"] == pytest.approx(0.51, abs=0.01)
+    assert cam["single wishbone"] == pytest.approx(-0.26, abs=0.01)
 
 
 def test_rear_axle_variants_keep_the_wheel_rates() -> None:

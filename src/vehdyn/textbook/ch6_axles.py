@@ -47,6 +47,15 @@ NOT_REPRODUCED = (
         "Figs. 6.9, 6.10: the notes' car and axles (data not printed) -- the curves are vehdyn's "
         "midsize_rwd with its semi-trailing arm turned into a trailing arm and a single wishbone"
     ),
+    (
+        "6.3: the single wishbone reduces the understeer and oversteers in the limit; the "
+        "trailing arm is more understeering -- vehdyn's cars show the opposite order of the "
+        "understeer gradients (single wishbone > semi-trailing arm > trailing arm), although "
+        "the wheel-load differences and the roll angle change as the notes say: the camber gain "
+        "of the axles (outer rear wheel to the road per roll 1.0 / 0.51 / -0.26 for trailing "
+        "arm / semi-trailing arm / single wishbone) outweighs the load transfer in vehdyn's "
+        "TMeasy tires with camber"
+    ),
 )
 """Printed figures and numbers of 6.3 that vehdyn does not reproduce."""
 
@@ -91,10 +100,19 @@ def _kinematics(rep: Reproduction) -> None:
             f"6.3 rear roll-centre height at the design position, {variant}",
             computed=rc[variant], unit="m", kind="computed", source=src,
         )  # fmt: skip
+        dcamber = float(sw.slopes["camber"][k0])  # rad/m, top outwards positive
         rep.add(
             f"6.3 rear camber change per jounce, {variant}",
-            computed=math.degrees(float(sw.slopes["camber"][k0])) / 1e3, unit="deg/mm",
-            kind="computed", source=src,
+            computed=math.degrees(dcamber) / 1e3, unit="deg/mm", kind="computed", source=src,
+        )  # fmt: skip
+        # body roll phi (outwards) tilts the outer wheel by +phi and jounces it by b phi: its
+        # camber to the road is phi (1 + b dcamber/ds) -- < 1 leans it less out of the curve
+        b = float(sw["cp_y"][k0])
+        rep.add(
+            f"6.3 rear outer wheel's camber to the road per body roll, {variant}",
+            computed=1.0 + b * dcamber, unit="rad/rad", kind="computed",
+            source=src + "; 1 + b dcamber/ds with b the half track of the contact points (the "
+            "camber gain that explains the understeer rows below)",
         )  # fmt: skip
     share = (rc["semi-trailing arm"] - rc["trailing arm"]) / (
         rc["single wishbone"] - rc["trailing arm"]
