@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from vehdyn.textbook.ch6_handling import _at, _load_difference, _local_gradient
+from vehdyn.textbook.ch6_handling import _at, _load_difference
 from vehdyn.textbook.registry import Reproduction
 
 CHAPTER = 6
@@ -48,13 +48,13 @@ NOT_REPRODUCED = (
         "midsize_rwd with its semi-trailing arm turned into a trailing arm and a single wishbone"
     ),
     (
-        "6.3: the single wishbone reduces the understeer and oversteers in the limit; the "
-        "trailing arm is more understeering -- vehdyn's cars show the opposite order of the "
-        "understeer gradients (single wishbone > semi-trailing arm > trailing arm), although "
-        "the wheel-load differences and the roll angle change as the notes say: the camber gain "
-        "of the axles (outer rear wheel to the road per roll 1.0 / 0.51 / -0.26 for trailing "
-        "arm / semi-trailing arm / single wishbone) outweighs the load transfer in vehdyn's "
-        "TMeasy tires with camber"
+        "6.3: in the linear range (0.5-2 m/s^2) the single wishbone is slightly more and the "
+        "trailing arm slightly less understeering than the semi-trailing arm (the notes: the "
+        "opposite), although the wheel-load differences and the roll angle change as the notes "
+        "say: the camber gain of the axles (outer rear wheel to the road per roll 1.0 / 0.51 / "
+        "-0.26 for trailing arm / semi-trailing arm / single wishbone) outweighs the load "
+        "transfer in vehdyn's TMeasy tires there; higher up (a_y = 6 m/s^2) and in the limit the "
+        "single wishbone needs less steering and oversteers (spins), as the notes say"
     ),
 )
 """Printed figures and numbers of 6.3 that vehdyn does not reproduce."""
@@ -149,7 +149,6 @@ def _cornering(rep: Reproduction) -> None:
     ch = {v: r.runs["constant_radius"] for v, r in res.items()}
     src = f"6.3, Fig. 6.10; ISO 4138 R = 100 m, speed ramp 0.4 m/s^2; {NOTE}"
     semi, wish, trail = "semi-trailing arm", "single wishbone", "trailing arm"
-    a_max = min(float(np.max(np.abs(c["a_y"]))) for c in ch.values())
     for v, r in res.items():
         rep.add(
             f"6.3 understeer gradient, linear range, {v}",
@@ -160,11 +159,20 @@ def _cornering(rep: Reproduction) -> None:
             f"6.3 maximum lateral acceleration on R = 100 m, {v}",
             computed=r.metrics["a_y_max"], unit="m/s^2", kind="computed", source=src,
         )  # fmt: skip
-        grad = _local_gradient(ch[v], 0.85 * a_max, 0.98 * a_max)
+        k = int(np.argmax(np.abs(ch[v]["a_y"])))
+        sy = np.abs(np.asarray(ch[v]["slip_y"][k]))
         rep.add(
-            f"6.3 d(delta)/d(a_y) near the limit (0.85 ... 0.98 of the smallest a_y_max), {v}",
-            computed=math.degrees(grad) * 9.81, unit="deg/g", kind="computed", source=src,
-            reference=("< 0 (oversteers in the limit range)" if v == wish else None),
+            f"6.3 front / rear slip angle at the limit a_y_max, {v}",
+            computed=float(np.mean(sy[:2]) / np.mean(sy[2:])), unit="-", kind="computed",
+            source=src,
+            reference=("< 1 (oversteers in the limit range: the rear axle saturates first)"
+                       if v == wish else None),
+        )  # fmt: skip
+        rep.add(
+            f"6.3 largest side-slip angle of the run (a spin once the limit is passed), {v}",
+            computed=math.degrees(float(np.max(np.abs(ch[v]["beta"])))), unit="deg",
+            kind="computed", source=src,
+            reference=("large (oversteers in the limit range)" if v == wish else None),
         )  # fmt: skip
     ug = {v: r.metrics["understeer_gradient_deg_per_g"] for v, r in res.items()}
     rep.add(
@@ -177,6 +185,13 @@ def _cornering(rep: Reproduction) -> None:
         computed=ug[wish] - ug[semi], kind="computed", source=src,
         reference="< 0 (the understeer tendency is reduced)",
     )  # fmt: skip
+    for v, ref in ((wish, "< 1 (the understeer tendency is reduced)"),
+                   (trail, "> 1 (more understeering)")):  # fmt: skip
+        rep.add(
+            f"6.3 steering-wheel angle at a_y = {A_Y_REF:g} m/s^2, {v} / semi-trailing arm",
+            computed=_at(ch[v], "delta_sw", A_Y_REF) / _at(ch[semi], "delta_sw", A_Y_REF),
+            unit="-", kind="computed", source=src, reference=ref,
+        )  # fmt: skip
     for axle, what, ref in (
         (1, "rear", "> 1 (higher roll support: larger rear wheel-load difference)"),
         (0, "front", "< 1 (reduced at the front axle)"),

@@ -217,6 +217,11 @@ def _step_steer(rep: Reproduction) -> None:
                 f"6.2.4 step steer {d:g} deg, {loading}: steady {n}",
                 computed=f(m[loading][n].steady), unit=u, kind="computed", source=src,
             )  # fmt: skip
+        rep.add(
+            f"6.2.4 step steer {d:g} deg, {loading}: roll gradient (steady roll / steady a_y)",
+            computed=math.degrees(m[loading]["roll"].steady) / (m[loading]["a_y"].steady / 9.81),
+            unit="deg/g", kind="computed", source=src,
+        )  # fmt: skip
         for n in ("a_y", "yaw_rate", "beta"):
             rep.add(
                 f"6.2.4 step steer {d:g} deg, {loading}: overshoot of {n}",
