@@ -206,6 +206,38 @@ def test_fig_6_9_roll_support_of_the_three_arms(tmp_path) -> None:
     assert cam["single wishbone"] == pytest.approx(-0.26, abs=0.01)
 
 
+def _car(ug: float, rear_share: float, roll: float) -> dict[str, np.ndarray]:
+    """Stand-in quasi-steady run: linear steer, roll and load transfer, a rear-slip share."""
+    ay = np.linspace(0.5, 8.0, 151)
+    dfz = 400.0 * ay  # total load transfer [N]
+    fz = np.stack([4e3 - (1 - rear_share) * dfz / 2, 4e3 + (1 - rear_share) * dfz / 2,
+                   3.5e3 - rear_share * dfz / 2, 3.5e3 + rear_share * dfz / 2], -1)  # fmt: skip
+    slip = np.stack([0.01 * ay] * 2 + [0.02 * ay * rear_share] * 2, -1)  # rear saturates if > 0.5
+    return {"a_y": ay, "F_z": fz, "delta_sw": 16 * (0.027 + ug * ay), "roll": roll * ay,
+            "beta": -0.002 * ay, "slip_y": slip}  # fmt: skip
+
+
+def test_rear_axle_cornering_rows_on_stand_in_runs(tmp_path, monkeypatch) -> None:
+    from vehdyn.plot import chapter6
+
+    cars = {
+        "semi-trailing arm": (_car(1.0e-3, 0.5, 0.010), 1.0),
+        "single wishbone": (_car(0.8e-3, 0.6, 0.009), 0.8),
+        "trailing arm": (_car(1.2e-3, 0.4, 0.012), 1.2),
+    }
+    res = {v: _Result(ch, ug) for v, (ch, ug) in cars.items()}
+    monkeypatch.setattr(ch6_axles, "cornering_runs", lambda t_end=ch6_axles.T_END: res)
+    monkeypatch.setattr(chapter6, "fig6_1", lambda *a, **k: None)
+    rep = _NoFiles(tmp_path)
+    ch6_axles._cornering(rep)
+    rows = _rows(rep)
+    assert _check_statements(rows) == []  # the stand-ins behave as the notes say
+    r = rows["6.3 rear wheel-load difference at a_y = 6 m/s^2, single wishbone / semi-trailing arm"]
+    assert float(r["computed"]) == pytest.approx(0.6 / 0.5, rel=1e-6)  # linear stand-ins
+    r = rows["6.3 roll angle at a_y = 6 m/s^2, trailing arm / semi-trailing arm"]
+    assert float(r["computed"]) == pytest.approx(1.2, rel=1e-6)
+
+
 def test_rear_axle_variants_keep_the_wheel_rates() -> None:
     from vehdyn.io.kinematics import load_hardpoints
     from vehdyn.kinematics.sweep import sweep_travel
@@ -257,6 +289,16 @@ def _check_statements(rows: dict[str, dict[str, str]]) -> list[str]:
     return bad
 
 
+NOT_MET = {
+    # vehdyn's linear-range understeer order is the opposite of the notes' (the camber gain of
+    # the axles; listed in ch6_axles.NOT_REPRODUCED)
+    "6.3 understeer gradient, trailing arm minus semi-trailing arm",
+    "6.3 understeer gradient, single wishbone minus semi-trailing arm",
+    "6.3 steering-wheel angle at a_y = 6 m/s^2, trailing arm / semi-trailing arm",
+}
+"""Rows whose statement vehdyn does not reproduce (the report says so and why)."""
+
+
 @pytest.mark.manual
 def test_chapter_6_2_and_6_3_statements(tmp_path) -> None:
     rep = Reproduction(tmp_path)
@@ -266,4 +308,4 @@ def test_chapter_6_2_and_6_3_statements(tmp_path) -> None:
     with (tmp_path / "reproduction.csv").open() as fh:
         rows = {r["item"]: r for r in csv.DictReader(fh)}
     assert all(math.isfinite(float(r["computed"])) for r in rows.values())
-    assert _check_statements(rows) == []
+    assert set(_check_statements(rows)) == NOT_MET
