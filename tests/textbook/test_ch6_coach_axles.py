@@ -295,6 +295,8 @@ NOT_MET = {
     "6.3 understeer gradient, trailing arm minus semi-trailing arm",
     "6.3 understeer gradient, single wishbone minus semi-trailing arm",
     "6.3 steering-wheel angle at a_y = 6 m/s^2, trailing arm / semi-trailing arm",
+    # the single wishbone spins past its limit, but at the peak a_y the front slips more
+    "6.3 front / rear slip angle at the limit a_y_max, single wishbone",
 }
 """Rows whose statement vehdyn does not reproduce (the report says so and why)."""
 

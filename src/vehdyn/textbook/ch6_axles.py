@@ -53,8 +53,11 @@ NOT_REPRODUCED = (
         "opposite), although the wheel-load differences and the roll angle change as the notes "
         "say: the camber gain of the axles (outer rear wheel to the road per roll 1.0 / 0.51 / "
         "-0.26 for trailing arm / semi-trailing arm / single wishbone) outweighs the load "
-        "transfer in vehdyn's TMeasy tires there; higher up (a_y = 6 m/s^2) and in the limit the "
-        "single wishbone needs less steering and oversteers (spins), as the notes say"
+        "transfer in vehdyn's TMeasy tires there; at a_y = 6 m/s^2 the single wishbone needs "
+        "less steering (0.94 of the semi-trailing arm's), the trailing arm about the same "
+        "(0.995, not more); in the limit the single wishbone spins (side slip up to 87 deg: "
+        "oversteer), but at its highest a_y the front slip angles are still 1.7 times the rear "
+        "ones (the rear breaks away only after the peak)"
     ),
 )
 """Printed figures and numbers of 6.3 that vehdyn does not reproduce."""
