@@ -2,7 +2,7 @@
 
 In the suite: the lift-off detection (closed forms), the Table 6.1 echo rows, the roll steer of
 Fig. 6.6 from the coach's axle tables, the rear-axle kinematics of Fig. 6.9 from the hardpoints,
-and the statement rows of Figs. 6.7, 6.8 and 6.10 on stand-in runs (the 3-D vehicle runs are
+and the statement rows of Figs. 6.8 and 6.10 on stand-in runs (the 3-D vehicle runs are
 minutes of compiles each).  ``manual``: both modules with the real runs, every row checked
 against the notes' statement it stands for.
 """
@@ -44,16 +44,6 @@ def test_lift_off_time_and_corner() -> None:
     assert ch6_coach.lift_off(t, np.tile([1.0, 1.0, 1.0, 1.0], (5, 1))) is None
 
 
-def test_lift_off_along_interpolates_the_crossing() -> None:
-    ay = np.linspace(0.0, 5.0, 11)  # m/s^2, steps of 0.5
-    fz = np.tile([30e3, 30e3, 40e3, 40e3], (ay.size, 1))
-    fz[:, 1] = 30e3 * (1.0 - ay / 4.0)  # fr: 1 % of 30 kN at a_y = 3.96 m/s^2 (linear)
-    x, corner = ch6_coach.lift_off_along(ay, fz)
-    assert corner == "fr"
-    assert x == pytest.approx(4.0 * 0.99, rel=1e-12)  # linear data: the interpolation is exact
-    assert ch6_coach.lift_off_along(ay, np.ones((11, 4))) is None
-
-
 # -- 6.2.1, 6.2.2 -------------------------------------------------------------------------------
 
 
@@ -90,7 +80,7 @@ def test_fig_6_6_roll_steer_rows(tmp_path, monkeypatch) -> None:
     assert float(rows["6.2.2 roll steer rear / front (magnitudes)"]["computed"]) > 10.0
 
 
-# -- 6.2.3, 6.2.4 on stand-in runs --------------------------------------------------------------
+# -- 6.2.4 on stand-in runs --------------------------------------------------------------
 
 
 def _step_channels(scale: float, overshoot: float, lift: bool) -> dict[str, np.ndarray]:
@@ -133,43 +123,12 @@ def test_step_steer_rows_on_stand_in_runs(tmp_path, monkeypatch) -> None:
     assert all(r["kind"] == "computed" for r in rep.rows)
 
 
-def _ramp_channels(ay_lift: float, ug: float) -> dict[str, np.ndarray]:
-    ay = np.linspace(0.3, 4.5, 300)
-    fz = np.tile([30e3, 30e3, 40e3, 40e3], (ay.size, 1)).astype(float)
-    fz[:, 0] = np.maximum(30e3 * (1.0 - ay / ay_lift), 0.0)
-    fz[:, 1] = 60e3 - fz[:, 0]
-    return {"a_y": ay, "F_z": fz, "delta_sw": 20 * (0.0625 + ug * ay), "beta": 0 * ay,
-            "roll": 0.01 * ay, "delta": 0.0625 + ug * ay}  # fmt: skip
-
-
 class _Result:
+    """Stand-in for a manoeuvre result: the run and the metrics the rows use."""
+
     def __init__(self, ch: dict[str, np.ndarray], ug: float) -> None:
         self.runs = {"constant_radius": ch}
         self.metrics = {"understeer_gradient_deg_per_g": ug, "a_y_max": float(ch["a_y"][-1])}
-
-
-def test_cornering_rows_on_stand_in_runs(tmp_path, monkeypatch) -> None:
-    from vehdyn.plot import chapter6
-
-    res = {
-        "empty": _Result(_ramp_channels(0.4 * 9.81 / 0.99, 1e-3), 0.5),
-        "laden": _Result(_ramp_channels(0.35 * 9.81 / 0.99, 1e-3), 0.7),
-    }
-    monkeypatch.setattr(ch6_coach, "cornering_runs", lambda t_end=40.0: res)
-    monkeypatch.setattr(ch6_coach, "static_loads", lambda loading: np.array([30e3, 30e3, 4e4, 4e4]))
-    monkeypatch.setattr(chapter6, "fig6_1", lambda *a, **k: None)
-    rep = _NoFiles(tmp_path)
-    ch6_coach._cornering(rep)
-    rows = _rows(rep)
-    for k, g in (("empty", 0.4), ("laden", 0.35)):
-        r = rows[f"6.2.3 lateral acceleration at the first lift-off of a wheel (fl), {k} coach"]
-        # the stand-in's fl load reaches 1 % of 30 kN at the notes' value, linear between the
-        # samples there (the csv keeps 6 digits: 1e-6)
-        assert float(r["computed"]) == pytest.approx(g, rel=1e-6)
-        assert float(r["reference"]) == g
-    assert float(rows["6.2.3 understeer gradient, laden minus empty"]["computed"]) == (
-        pytest.approx(0.2)
-    )
 
 
 # -- 6.3 ----------------------------------------------------------------------------------------
@@ -261,7 +220,7 @@ def test_figures_draw(tmp_path) -> None:
     rep.save_figure(fig6_8(runs, styles={"empty": "--"}, labels={}, title="t"), "f8")
     rs = {"roll": np.linspace(-0.1, 0.1, 5), "front": np.zeros(5), "rear": np.linspace(-1, 1, 5)}
     rep.save_figure(fig6_6(rs, title="t"), "f6")
-    ch = _ramp_channels(4.0, 1e-3)
+    ch = _car(1e-3, 0.5, 0.01)
     rep.save_figure(fig6_1({"a": ch}, title="t", rear_load_difference=True), "f10")
     s = np.linspace(-0.08, 0.08, 5)
     sw = dict.fromkeys(("travel", "roll_center_z", "camber", "toe", "cp_y"), s)

@@ -4,18 +4,17 @@
   vehdyn echoes them);
 * 6.2.2, Fig. 6.6: roll steer of the front and rear axle from the coach's axle tables
   (:func:`vehdyn.analysis.roll_steer.roll_steer`);
-* 6.2.3, Fig. 6.7: steady-state cornering on R = 100 m (ISO 4138 constant radius with the
-  path-following driver): understeer of both loadings and the lateral acceleration at which an
-  inner wheel lifts off (notes: a_y = 0.4 g empty, 0.35 g laden; the inner front wheel);
 * 6.2.4, Fig. 6.8: step steer at 80 km/h with the steering-wheel angles of the notes (90 deg
   empty, 135 deg laden; 0.1 s rise, ISO 7401): steady roll angle laden vs empty ("50 % larger"),
   overshoots of a_y, yaw rate and side slip (larger laden), and the wheel loads with the first
   lift-off of a wheel (time and corner) where one occurs.
 
+6.2.3 (Fig. 6.7, steady-state cornering) is not run: see :data:`NOT_REPRODUCED`.
+
 The notes print Table 6.1 and the text; the coach's axles, springs, dampers and tires are
 vehdyn's own choices (preset provenance), so the figures are vehdyn's coach, not the notes'
-curves.  The empty and laden coach share one compiled simulator per manoeuvre (the same
-model; the laden data differ in values only).
+curves.  The empty and laden coach share one compiled simulator (the same model; the laden
+data differ in values only).
 """
 
 from __future__ import annotations
@@ -37,15 +36,20 @@ V_STEP = 80.0 / 3.6  # m/s, 6.2.4
 STEER_DEG = {"empty": 90.0, "laden": 135.0}  # steering-wheel angles of 6.2.4
 RISE_TIME = 0.1  # s, 10-90 % of the real step (ISO 7401: 0.05 ... 0.15 s)
 T_START, T_END = 0.5, 5.0  # s: the step and the horizon of the step-steer runs
-R_CIRCLE = 100.0  # m, 6.2.3
 LIFT_OFF_SHARE = 0.01
 """A wheel has lifted off when its load falls below this share of its static load (the tire's
 radial force is exactly zero off the ground; 1 % marks the loss of contact independent of the
 output sampling)."""
-NOTES_LIFT_OFF_G = {"empty": 0.40, "laden": 0.35}  # 6.2.3: a_y at the inner front wheel's lift-off
 NOTE = "vehdyn's coach (presets coach_empty / coach_laden: Table 6.1 + own axles, tires, springs)"
 
 NOT_REPRODUCED = (
+    (
+        "6.2.3, Fig. 6.7: steady-state cornering of the coach on R = 100 m (lift-off of the inner "
+        "front wheel at a_y = 0.4 g empty / 0.35 g laden, laden slightly more understeering) -- "
+        "not run: the ISO 4138 run of vehdyn's coach (speed ramp to 23 m/s in 40 s) fails at "
+        "t = 39.6 s when the coach overturns, and a run that stops at the limit was not finished "
+        "in this session"
+    ),
     (
         "Figs. 6.6-6.8: the notes' coach model (axle hardpoints, tires, springs, dampers not "
         "printed) -- the curves are vehdyn's coach with Table 6.1's mass, CG and inertia"
@@ -82,34 +86,6 @@ def lift_off(
     k = int(np.argmax(np.any(below, axis=1)))
     j = int(np.argmax(below[k]))
     return float(np.asarray(t)[k]), CORNERS[j]
-
-
-def lift_off_along(
-    x: Any, F_z: Any, *, static: Any = None, share: float = LIFT_OFF_SHARE
-) -> tuple[float, str] | None:
-    """As :func:`lift_off` along any monotonic record ``x`` (e.g. ``|a_y|`` of a quasi-steady
-    run): the value of ``x`` at the crossing (linear interpolation) and the corner."""
-    fz = np.asarray(F_z, dtype=float)
-    ref = fz[0] if static is None else np.asarray(static, dtype=float)
-    first = lift_off(np.arange(len(fz)), fz, static=ref, share=share)
-    if first is None:
-        return None
-    k, corner = int(first[0]), first[1]
-    j = CORNERS.index(corner)
-    xs = np.asarray(x, dtype=float)
-    if k == 0:
-        return float(xs[0]), corner
-    f0, f1, lim = fz[k - 1, j], fz[k, j], share * ref[j]
-    w = (f0 - lim) / (f0 - f1) if f0 != f1 else 1.0
-    return float(xs[k - 1] + w * (xs[k] - xs[k - 1])), corner
-
-
-def static_loads(loading: str) -> np.ndarray:
-    """Static wheel loads (4,) [N] of the coach (the reference of the lift-off share)."""
-    from vehdyn.models.vehicle import load_vehicle
-    from vehdyn.models.vehicle.corner import static_wheel_loads
-
-    return np.asarray(static_wheel_loads(load_vehicle(f"coach_{loading}")))
 
 
 def _table_6_1(rep: Reproduction) -> None:
@@ -266,68 +242,7 @@ def _step_steer(rep: Reproduction) -> None:
     )  # fmt: skip
 
 
-def cornering_runs(t_end: float = 40.0) -> dict[str, Any]:
-    """ISO 4138 constant radius R = 100 m of both loadings (6.2.3): the manoeuvre results."""
-    from vehdyn.manoeuvres import iso4138
-
-    return {
-        k: iso4138.constant_radius(coach(k), R=R_CIRCLE, a_x=0.4, t_end=t_end) for k in LOADINGS
-    }
-
-
-def _cornering(rep: Reproduction) -> None:
-    from vehdyn.plot.chapter6 import fig6_1
-
-    res = cornering_runs()
-    src = f"6.2.3, Fig. 6.7; ISO 4138 R = 100 m, speed ramp 0.4 m/s^2; {NOTE}"
-    ug = {}
-    for loading, r in res.items():
-        ch = r.runs["constant_radius"]
-        ug[loading] = r.metrics["understeer_gradient_deg_per_g"]
-        rep.add(
-            f"6.2.3 understeer gradient, linear range, {loading} coach", computed=ug[loading],
-            unit="deg/g", kind="computed", source=src, reference="> 0 (understeering)",
-        )  # fmt: skip
-        rep.add(
-            f"6.2.3 maximum lateral acceleration on R = 100 m, {loading} coach",
-            computed=float(np.max(np.abs(ch["a_y"]))) / 9.81, unit="g", kind="computed",
-            source=src + "; limited by overturning (high CG), not by the tires",
-        )  # fmt: skip
-        lo = lift_off_along(np.abs(ch["a_y"]), ch["F_z"], static=static_loads(loading))
-        if lo is None:  # the row stays, with the reason
-            rep.add(
-                f"6.2.3 no wheel lifts off up to the maximum a_y, {loading} coach",
-                computed=float(np.max(np.abs(ch["a_y"]))) / 9.81, unit="g", kind="computed",
-                source=src, reference=NOTES_LIFT_OFF_G[loading],
-            )  # fmt: skip
-            continue
-        rep.add(
-            f"6.2.3 lateral acceleration at the first lift-off of a wheel ({lo[1]}), {loading} "
-            "coach",
-            computed=lo[0] / 9.81, unit="g", kind="computed", reference=NOTES_LIFT_OFF_G[loading],
-            source=src + f"; lift-off: below {LIFT_OFF_SHARE:g} of the static load",
-        )  # fmt: skip
-        rep.add(
-            f"6.2.3 first wheel to lift off is the inner front wheel (fl in the left turn), "
-            f"{loading} coach (1 = yes)",
-            computed=float(lo[1] == "fl"), unit="-", kind="computed", source=src, reference=1.0,
-        )  # fmt: skip
-    rep.add(
-        "6.2.3 understeer gradient, laden minus empty", computed=ug["laden"] - ug["empty"],
-        unit="deg/g", kind="computed", source=src,
-        reference="> 0 (the fully occupied coach is slightly more understeering)",
-    )  # fmt: skip
-    runs = {f"{k} coach": res[k].runs["constant_radius"] for k in ("laden", "empty")}
-    rep.save_figure(
-        fig6_1(
-            runs, title="Fig. 6.7: steady-state cornering, R = 100 m, coach (- laden, -- empty)"
-        ),
-        "fig6_7_coach_steady_state_cornering",
-    )
-
-
 def reproduce(rep: Reproduction) -> None:
     _table_6_1(rep)
     _roll_steer(rep)
     _step_steer(rep)
-    _cornering(rep)
