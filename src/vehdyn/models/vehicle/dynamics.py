@@ -43,6 +43,7 @@ import jax.numpy as jnp
 
 from vehdyn import tire
 from vehdyn.core.multibody import assemble_floating_base, solve_spd
+from vehdyn.models.vehicle import comfort as _comfort
 from vehdyn.models.vehicle import springs as _springs
 from vehdyn.models.vehicle import twin as _twin
 from vehdyn.models.vehicle.aero import aero_loads
@@ -205,7 +206,11 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
 
     # earth-frame wheel kinematics for the tire
     r_M_E = x.r_cg + _rows(p_i, A)
-    v_M_E = _rows(v_M, A)
+    # --- comfort engineer: comfort states (vehicle_block(comfort=True), .comfort); the
+    # bushings move the wheel centre at v_M + x_B' e_x (the tire's slip sees it)
+    comfort = hasattr(x, "strut")
+    v_wc = _comfort.wheel_centre_velocity(x, p.comfort, v_M) if comfort else v_M
+    v_M_E = _rows(v_wc, A)
     E = _mm(A, R)  # carrier axes in earth frame (columns)
     w_E = _rows(w_c, A)
     tp = per_corner(d.front.tire, d.rear.tire)
@@ -274,18 +279,26 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         + jnp.sum(_cross(attach_points, F_att), axis=0)
         - jnp.sum(u.M_drive[:, None] * e_y, axis=0)
     )
+    if comfort:  # --- comfort engineer: the powertrain on mounts takes the drive reaction
+        dT_c, M_react = _comfort.drive_reaction(p.comfort, u.M_drive, e_y)
+        T_c = T_c + dT_c
 
     # Jourdain/Kane: chassis (base) and four carriers, velocities in chassis axes
     Th_u = per_corner(d.front.Theta_u, d.rear.Theta_u)
     Th_uc = _mm(R * Th_u[:, None, :], Rt)
     a_rem_u = _cross(w_b, k["v_rel"]) + k["a_rel"] + _cross(w_b, v_M)
     al_rem_u = k["al_rel"] + _cross(w_b, w_c)
+    if comfort:  # --- comfort engineer: the body sees the bushing force (.comfort)
+        F_u = F_u + _comfort.carrier_force_correction(x, p.comfort, F_t, g_b, a_rem_u, w_b)
     M, Q = assemble_floating_base(
         base_mass=ch.m, base_inertia=jnp.asarray(ch.Theta), base_force=F_c, base_torque=T_c,
         base_a_rem=_cross(w_b, v_b), base_alpha_rem=jnp.zeros(3), base_omega=w_b,
         mass=m_u, inertia=Th_uc, position=p_i, D=k["D"], W=k["W"], force=F_u, torque=T_u,
         a_rem=a_rem_u, alpha_rem=al_rem_u, omega=w_c,
     )  # fmt: skip
+    if comfort:  # --- comfort engineer: carriers' longitudinal mass on the bushing speeds
+        J_x = _comfort.longitudinal_rows(p_i, k["D"])
+        M = _comfort.mass_correction(M, p.comfort, J_x)
 
     # suspension force elements (generalised forces on the travels)
     spring = per_corner(d.front.spring, d.rear.spring)
@@ -300,6 +313,10 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     F_spring = _springs.spring_force(spring, u_s, static_spring_forces(d))
     F_stop = type(bump).force(bump, u_s) - type(rebound).force(rebound, -u_s)
     F_damp = type(damper).force(damper, 0.0, -k["damper_rate"])
+    if comfort:  # --- comfort engineer: damper with seal friction and elastic top mount
+        cc = _comfort.corner_comfort(p.comfort, damper)
+        u_D = geo0.damper_length - geo.damper_length
+        F_damp = cc.strut.force(u_D, -k["damper_rate"], x.strut)
     F_elem = F_spring + F_stop
     c_arb = per_corner(d.front.c_arb, d.rear.c_arb)
     th = geo.arb_angle - geo0.arb_angle
@@ -328,6 +345,11 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         "brake_twist": twist_rate,
         "rack": rack_rate,
     }
+    if comfort:  # --- comfort engineer: bushing and strut states
+        a_corner = jnp.sum(J_x * zdot[None, :], axis=1) + a_rem_u[:, 0]
+        dx.update(
+            _comfort.rates(x, p.comfort, cc, u_D, -k["damper_rate"], F_t, g_b, a_corner)
+        )
 
     # outputs
     v_ax = v_b[0]
@@ -359,6 +381,11 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         "attach_pos": att_pos, "attach_vel": att_vel, "attach_acc": att_acc,
         "corner_xy": corners_E,
     }  # fmt: skip
+    if comfort:  # --- comfort engineer
+        b = p.comfort.bushing
+        F_el = b.k_x * x.bushing_x + b.d_x * x.bushing_v
+        out["F_bushing"] = b.on * F_el + (1.0 - b.on) * F_t[:, 0]
+        out["M_react"] = M_react
     if twins:  # presets engineer: corner outputs of a twin pair are sums over its two tires
         out["F_z_twin"] = jnp.stack([wf.F_z[2:], wi.F_z], axis=-1)
         for k_, a_, b_ in (("F_z", wf.F_z, wi.F_z), ("F_x", wf.F_x, wi.F_x),
@@ -373,9 +400,17 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         + _stop_potential(u_s, bump) + _stop_potential(-u_s, rebound)
     ) + 0.25 * jnp.sum(c_arb * twist_arb**2)  # fmt: skip
     om_w = w_c + (x.wheel_spin - jnp.sum(w_c * e_y, axis=-1))[:, None] * e_y
-    P_tire = jnp.sum(F_t * v_M) + jnp.sum(T_M * om_w)
+    P_tire = jnp.sum(F_t * v_wc) + jnp.sum(T_M * om_w)
     P_damper = jnp.sum(F_damp * (-k["damper_rate"]))
     energy = {"E": E_kin + E_grav + E_spring, "P_tire": P_tire, "P_damper": P_damper}
+    if comfort:  # --- comfort engineer: carriers, bushings and struts (.comfort.energy)
+        ec = _comfort.energy(
+            x, p.comfort, cc, v_M, A, g, u_D, -k["damper_rate"], F_damp
+        )
+        energy = {
+            "E": energy["E"] + ec["E"], "P_tire": P_tire, "P_damper": ec["P_in"],
+            "P_diss_strut": ec["P_diss_strut"],
+        }  # fmt: skip
     return {
         "dx": dx, "out": out, "in_range": geo.in_range, "M": M, "Q": Q, "wf": wf,
         "energy": energy,

@@ -93,6 +93,12 @@ def static_equilibrium(
     n_y = 19 if moving else 14
     if twins and moving:
         n_y += 4  # the inner twins' tread deflections (parked: they share the outer ones')
+    # comfort engineer: the comfort states (.comfort) rest at zero except the bushing travels,
+    # which carry the tire's longitudinal force (4 more unknowns, the last ones)
+    comfort = "strut" in states.names
+    if comfort:
+        base.update(bushing_x=np.zeros(4), bushing_v=np.zeros(4), strut=np.zeros((4, 2)))
+        n_y += 4
 
     base_j = {k_: jnp.asarray(val, dtype=jnp.float64) for k_, val in base.items()}
 
@@ -158,6 +164,8 @@ def _assemble(yv: Any, base: dict[str, Any], model: Any, moving: bool) -> Any:
         st["tire_defl"] = jnp.stack([jnp.full(4, yv[11]), ye], axis=-1)
         if "twin_defl" in st:
             st["twin_defl"] = st["tire_defl"][2:]
+    if "bushing_x" in st:  # comfort engineer: the last four unknowns
+        st["bushing_x"] = yv[-4:]
     return model.states.pack(st)
 
 
@@ -173,4 +181,6 @@ def _residual(yv: Any, base: dict[str, Any], u: Any, p: Any, model: Any, moving:
             parts.append(dx.twin_defl.reshape(-1))
     else:
         parts += [dx.wheel_spin, dx.v_b[0:2], dx.w_b[2:3]]
+    if "bushing_v" in model.states.names:  # comfort engineer
+        parts.append(dx.bushing_v)
     return jnp.concatenate(parts)

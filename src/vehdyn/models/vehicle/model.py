@@ -23,6 +23,7 @@ from vehdyn.core.errors import SimulationError
 from vehdyn.core.inputs import TableInput
 from vehdyn.core.model import Model
 from vehdyn.core.signals import Signal, SignalLayout
+from vehdyn.models.vehicle.comfort import COMFORT_OUTPUTS, COMFORT_STATES, ComfortVehicleParams
 from vehdyn.models.vehicle.dynamics import evaluate
 from vehdyn.models.vehicle.params import CORNERS, VehicleParams
 
@@ -87,7 +88,9 @@ def input_layout(attach: tuple[str, ...]) -> SignalLayout:
 
 
 @functools.cache
-def output_layout(attach: tuple[str, ...], twin_rear: bool = False) -> SignalLayout:
+def output_layout(
+    attach: tuple[str, ...], twin_rear: bool = False, comfort: bool = False
+) -> SignalLayout:
     """Outputs of the vehicle block; ``attach_pos/vel/acc`` have one row per attachment point.
 
     With ``twin_rear`` the per-corner tire outputs of the rear corners are sums over the twin
@@ -135,18 +138,37 @@ def output_layout(attach: tuple[str, ...], twin_rear: bool = False) -> SignalLay
             Signal("F_z_twin", "N", "wheel loads of the outer and inner rear twin tires", (2, 2),
                    (("rl", "rr"), ("outer", "inner")))
         )  # fmt: skip
+    if comfort:  # comfort engineer: the comfort sub-systems' outputs (.comfort)
+        sigs += list(COMFORT_OUTPUTS)
     return SignalLayout.of("VehicleOutput", *sigs)
+
+
+@functools.cache
+def state_layout(twin_rear: bool = False, comfort: bool = False) -> SignalLayout:
+    """States of the vehicle: :data:`STATES`, with the inner twins' tread deflections
+    (``twin_rear``) and the 16 comfort states of :mod:`.comfort` (``comfort``)."""
+    base = TWIN_STATES if twin_rear else STATES
+    if not comfort:
+        return base
+    name = "VehicleTwinComfortState" if twin_rear else "VehicleComfortState"
+    return SignalLayout.of(name, *base.signals, *COMFORT_STATES)
 
 
 FEEDTHROUGH_INPUTS = ("delta_sw", "M_drive", "M_brake", "wind", "F_attach")
 
 
 @functools.cache
-def vehicle_block(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Block:
+def vehicle_block(
+    attach: tuple[str, ...] = (), twin_rear: bool = False, comfort: bool = False
+) -> Block:
     """The vehicle block with the attachment points ``attach`` (labels; cached per tuple).
 
     ``twin_rear``: the state layout with the inner twin tires of the rear axle (``twin_defl``)
     for vehicles with ``rear.tires = 2`` (:func:`vehicle_model_for` picks it from the data).
+    ``comfort``: the corners carry the comfort sub-systems of :mod:`.comfort` (comfort
+    bushings, damper seal friction and top mounts; 16 more states, parameters
+    :class:`~vehdyn.models.vehicle.comfort.ComfortVehicleParams`, outputs ``F_bushing`` and
+    ``M_react``).
 
     Feed-through: the accelerations ``a_x``, ``a_y``, ``a_z``, ``attach_acc`` depend on every
     input in the same instant; the tire and corner outputs (``F_z``, ``F_x``, ``F_y``, slips,
@@ -156,7 +178,7 @@ def vehicle_block(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Bloc
     """
     attach = tuple(attach)
     n = len(attach)
-    ilay, olay = input_layout(attach), output_layout(attach, bool(twin_rear))
+    ilay, olay = input_layout(attach), output_layout(attach, bool(twin_rear), bool(comfort))
     all_in = tuple(i for i in FEEDTHROUGH_INPUTS if i in ilay.names)
 
     def run(t: Any, x: Any, u: Any, p: VehicleParams) -> dict[str, Any]:
@@ -189,13 +211,16 @@ def vehicle_block(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Bloc
         ft["attach_acc"] = all_in
     if twin_rear:
         ft["F_z_twin"] = ("delta_sw",)
+    if comfort:
+        ft["F_bushing"] = ("delta_sw",)
+        ft["M_react"] = ("M_drive",)
     name = "vehicle" if n == 0 else "vehicle_" + "_".join(attach)
     return Block(
-        name=name + ("_twin" if twin_rear else ""),
-        states=TWIN_STATES if twin_rear else STATES,
+        name=name + ("_twin" if twin_rear else "") + ("_comfort" if comfort else ""),
+        states=state_layout(bool(twin_rear), bool(comfort)),
         inputs=ilay,
         outputs=olay,
-        params_type=VehicleParams,
+        params_type=ComfortVehicleParams if comfort else VehicleParams,
         rhs=rhs,
         output_fn=outputs,
         feedthrough=ft,
@@ -204,9 +229,11 @@ def vehicle_block(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Bloc
 
 
 @functools.cache
-def vehicle_model(attach: tuple[str, ...] = (), twin_rear: bool = False) -> Model:
+def vehicle_model(
+    attach: tuple[str, ...] = (), twin_rear: bool = False, comfort: bool = False
+) -> Model:
     """The vehicle block alone as a model (its own signal names; cached per ``attach``)."""
-    blk = vehicle_block(tuple(attach), bool(twin_rear))
+    blk = vehicle_block(tuple(attach), bool(twin_rear), bool(comfort))
     model = dataclasses.replace(blk.as_model(blk.name), result_check=_check_kinematics_range)
     object.__setattr__(model, "block", blk)
     return model
