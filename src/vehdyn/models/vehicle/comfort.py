@@ -185,9 +185,7 @@ def longitudinal_rows(p_i: Any, D: Any) -> Any:
     one = jnp.ones((n, 1))
     zero = jnp.zeros((n, 1))
     # e_x . (w x p) = w . (p x e_x),  p x e_x = (0, p_z, -p_y)
-    return jnp.concatenate(
-        [one, zero, zero, zero, p_i[:, 2:3], -p_i[:, 1:2], D[:, 0, :]], axis=1
-    )
+    return jnp.concatenate([one, zero, zero, zero, p_i[:, 2:3], -p_i[:, 1:2], D[:, 0, :]], axis=1)
 
 
 def mass_correction(M: Any, c: VehicleComfort, J_x: Any) -> Any:
@@ -198,7 +196,13 @@ def mass_correction(M: Any, c: VehicleComfort, J_x: Any) -> Any:
 
 
 def rates(
-    x: Any, c: VehicleComfort, cc: CornerComfort, u_D: Any, v_D: Any, F_t: Any, g_b: Any,
+    x: Any,
+    c: VehicleComfort,
+    cc: CornerComfort,
+    u_D: Any,
+    v_D: Any,
+    F_t: Any,
+    g_b: Any,
     a_corner: Any,
 ) -> dict[str, Any]:
     """Derivatives of the comfort states; ``a_corner`` (4,) = ``J_x z' + a_x^R``."""
@@ -214,13 +218,22 @@ def drive_reaction(c: VehicleComfort, M_drive: Any, e_y: Any) -> tuple[Any, Any]
 
 
 def energy(
-    x: Any, c: VehicleComfort, cc: CornerComfort, v_M: Any, A: Any, g: Any, u_D: Any,
-    v_D: Any, F_strut: Any,
+    x: Any,
+    c: VehicleComfort,
+    cc: CornerComfort,
+    v_M: Any,
+    Jz: Any,
+    A: Any,
+    g: Any,
+    u_D: Any,
+    v_D: Any,
+    F_strut: Any,
 ) -> dict[str, Any]:
     """Energy terms of the comfort states and the powers of their elements.
 
-    ``E``: the carriers' kinetic energy beyond ``z^T M z / 2`` (cross term with the corner
-    speed ``v_M,x`` and ``m_c x_B'^2 / 2``), bushing and strut potentials, the carriers'
+    ``E``: the carriers' kinetic energy beyond ``z^T M' z / 2`` with the reduced mass matrix
+    ``M'`` of :func:`mass_correction` (``m_c (J_x z)^2 / 2`` back, the cross term with the
+    corner speed ``v_M,x`` and ``m_c x_B'^2 / 2``), bushing and strut potentials, the carriers'
     gravity along the shifted x; ``P_in``: power into the struts and the bushing dampers (what
     the vehicle's dissipation term becomes); ``P_diss_strut`` (4,): ``F v - dE_strut/dt >= 0``,
     the struts' dissipation (passivity).
@@ -228,7 +241,7 @@ def energy(
     b = c.bushing
     on_m = b.on * b.m_c
     xb, vb = x.bushing_x, x.bushing_v
-    E_kin = jnp.sum(on_m * (v_M[:, 0] * vb + 0.5 * vb**2))
+    E_kin = jnp.sum(on_m * (0.5 * Jz**2 + v_M[:, 0] * vb + 0.5 * vb**2))
     E_b = jnp.sum(b.on * 0.5 * b.k_x * xb**2) + jnp.sum(on_m * g * A[2, 0] * xb)
     strut = cc.strut
     s = x.strut

@@ -347,9 +347,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     }
     if comfort:  # --- comfort engineer: bushing and strut states
         a_corner = jnp.sum(J_x * zdot[None, :], axis=1) + a_rem_u[:, 0]
-        dx.update(
-            _comfort.rates(x, p.comfort, cc, u_D, -k["damper_rate"], F_t, g_b, a_corner)
-        )
+        dx.update(_comfort.rates(x, p.comfort, cc, u_D, -k["damper_rate"], F_t, g_b, a_corner))
 
     # outputs
     v_ax = v_b[0]
@@ -404,9 +402,8 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     P_damper = jnp.sum(F_damp * (-k["damper_rate"]))
     energy = {"E": E_kin + E_grav + E_spring, "P_tire": P_tire, "P_damper": P_damper}
     if comfort:  # --- comfort engineer: carriers, bushings and struts (.comfort.energy)
-        ec = _comfort.energy(
-            x, p.comfort, cc, v_M, A, g, u_D, -k["damper_rate"], F_damp
-        )
+        Jz = jnp.sum(J_x * zv[None, :], axis=1)  # E_kin above used the reduced M
+        ec = _comfort.energy(x, p.comfort, cc, v_M, Jz, A, g, u_D, -k["damper_rate"], F_damp)
         energy = {
             "E": energy["E"] + ec["E"], "P_tire": P_tire, "P_damper": ec["P_in"],
             "P_diss_strut": ec["P_diss_strut"],
