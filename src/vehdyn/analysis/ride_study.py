@@ -11,8 +11,15 @@ model (one ``vmap`` batch):
   chassis (merged into its mass and inertia);
 * ``- engine mounts``: the powertrain rigid in the chassis (merged);
 * ``- friction`` / ``- comfort bushings``: the damper seal friction (``F_c = 0``) and the
-  longitudinal wheel-carrier compliance (``on = 0``) of :mod:`vehdyn.models.comfort_corner` --
-  available once the vehicle corner carries that hook (see ``docs/comfort.md``).
+  longitudinal wheel-carrier compliance (``on = 0``) of the comfort corner
+  (:mod:`vehdyn.models.vehicle.comfort`, ``vehicle_block(..., comfort=True)``); the elastic
+  damper top mounts stay on in every variant (the notes' "elastically suspended dampers" are
+  part of their standard car).
+
+The drive-torque reaction: the powertrain on its mounts takes the reaction of the front-wheel
+drive torques (``chassis_reaction = 0``, the vehicle's output ``M_react`` feeds
+``engine.M_react``); with the powertrain merged rigidly the chassis takes it
+(``chassis_reaction = 1``, ``M_react = 0``).
 
 Choices (documented, reproducible):
 
@@ -132,11 +139,11 @@ def study_composition() -> Any:
             (f"engine.F_mount[{m}]", f"vehicle.F_attach[{m}]"),
         ]
     conns += [("vehicle.roll", "engine.roll"), ("vehicle.pitch", "engine.pitch")]
-    conns += [("vehicle.psi", "engine.psi")]
+    conns += [("vehicle.psi", "engine.psi"), ("vehicle.M_react", "engine.M_react")]
     return compose(
         "ride_comfort_car",
         blocks={
-            "vehicle": vehicle_block(ATTACH),
+            "vehicle": vehicle_block(ATTACH, comfort=True),
             "seat_driver": SEAT_BLOCK,
             "seat_passenger": SEAT_BLOCK,
             "engine": engine_block(eng),
@@ -205,14 +212,10 @@ def variant(name: str, setup: StudySetup | None = None) -> dict[str, Any]:
     from vehdyn.models.engine_mounts import engine_outputs, engine_static_state
     from vehdyn.models.seat import seat_static_state
     from vehdyn.models.vehicle import static_equilibrium, vehicle_model, vehicle_params
+    from vehdyn.models.vehicle.comfort import comfort_params, midsize_comfort
 
     if name not in VARIANTS:
         raise ParameterError(f"variant = {name!r}: expected one of {', '.join(VARIANTS)}")
-    if name in ("- friction", "- comfort bushings"):
-        raise ParameterError(
-            f"variant = {name!r}: the vehicle corner does not carry the comfort hook yet "
-            "(vehdyn.models.comfort_corner); see docs/comfort.md"
-        )
     setup = setup or StudySetup()
     data = study_vehicle()
     g = float(data.g)
@@ -259,8 +262,13 @@ def variant(name: str, setup: StudySetup | None = None) -> dict[str, Any]:
     )
     track = 2.0 * float(data_v.front.kin.half_track)
     road = country_road(setup, track)
-    vp = vehicle_params(data_v, road=road, attach_points=pts)
-    model = vehicle_model(ATTACH)
+    corner = midsize_comfort(
+        friction=name != "- friction",
+        bushings=name != "- comfort bushings",
+        chassis_reaction=1.0 - eng_on,
+    )
+    vp = comfort_params(vehicle_params(data_v, road=road, attach_points=pts), corner)
+    model = vehicle_model(ATTACH, comfort=True)
     inputs = {"F_attach": F_att}
     eq = static_equilibrium(model, vp, v=setup.speed, x=setup.x_start, inputs=inputs)
     # drive torque on the front wheels equal to the rolling resistance (one correction step)
@@ -290,10 +298,6 @@ def variant(name: str, setup: StudySetup | None = None) -> dict[str, Any]:
     )
     params = comp.params_type(vehicle=vp, seat_driver=seat, seat_passenger=seat, engine=eng)
     return {"params": params, "x0": x0, "M_drive": M_drive, "road": road, "setup": setup}
-
-
-AVAILABLE = ("standard", "- seat model", "- engine mounts")
-"""Variants that run on the current vehicle (the corner hook is not wired yet)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -346,7 +350,7 @@ class StudyResult:
         return out
 
 
-def run_study(setup: StudySetup | None = None, names: tuple[str, ...] = AVAILABLE) -> StudyResult:
+def run_study(setup: StudySetup | None = None, names: tuple[str, ...] = VARIANTS) -> StudyResult:
     """Run the variants ``names`` as one batch and collect the traces (module docstring)."""
     import vehdyn
     from vehdyn.core.params import stack_params
@@ -361,7 +365,6 @@ def run_study(setup: StudySetup | None = None, names: tuple[str, ...] = AVAILABL
         "vehicle.M_drive": vs[0]["M_drive"],
         "vehicle.M_brake": np.zeros(4),
         "vehicle.wind": np.zeros(2),
-        "engine.M_react": 0.0,  # the vehicle reacts the drive torque on the chassis already
     }
     res = vehdyn.simulate_batch(
         comp, params, x0, inputs, t_end=setup.t_end, dt=setup.dt, save_every=setup.save_every,

@@ -21,10 +21,6 @@ NOT_REPRODUCED = (
         "Tables 5.7, 5.8 and Fig. 5.12: the notes' Ford Mondeo in VeDynA (data not printed); "
         "vehdyn's full vehicle gives its own values (reference column)"
     ),
-    (
-        "Tables 5.7, 5.8: columns '- friction' and '- comfort bushings' (variants not wired in "
-        "vehdyn's vehicle, vehdyn.analysis.ride_study.AVAILABLE)"
-    ),
     "Fig. 5.11: sketch",
 )
 """Printed figures and numbers of section 5.5 that vehdyn does not reproduce."""
@@ -58,6 +54,23 @@ NOTES_5_8 = {
 NOTES_COLUMNS = ("standard", "- friction", "- seat model", "- engine mounts", "- comfort bushings")
 
 
+def _relative(rep: Any, table: str, key: str, vals: dict[str, float], notes: Any, src: str) -> None:
+    """Rows ``variant / standard`` of one table row: the notes' qualitative statements (which
+    sub-system raises or lowers which peak) compared on ratios, not on the Mondeo's levels."""
+    for name, v in vals.items():
+        if name == "standard":
+            continue
+        ref = notes[NOTES_COLUMNS.index(name)] / notes[0]
+        rep.add(
+            f"table {table} {key}, {name} / standard",
+            computed=v / vals["standard"],
+            reference=ref,
+            unit="-",
+            kind="computed",
+            source=src,
+        )
+
+
 def _study(rep: Any) -> None:
     """Section 5.5.2 on the full vehicle: tables 5.7, 5.8 and Fig. 5.12."""
     try:
@@ -83,6 +96,7 @@ def _study(rep: Any) -> None:
                 kind="computed",
                 source=src,
             )
+        _relative(rep, "5.7", key, vals, NOTES_5_7[key], src)
         rows.append([key, *(vals[n] for n in res.names)])
     rep.save_table(
         "table_5_7",
@@ -102,6 +116,7 @@ def _study(rep: Any) -> None:
                 kind="computed",
                 source=src,
             )
+        _relative(rep, "5.8 dF_z", key, vals, NOTES_5_8[key], src)
         rows.append([key, *(vals[n] for n in res.names)])
     rep.save_table(
         "table_5_8",

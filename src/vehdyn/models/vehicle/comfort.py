@@ -51,6 +51,7 @@ from typing import Any
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from vehdyn.core.params import param, parameters
 from vehdyn.core.signals import Signal
@@ -96,9 +97,25 @@ class VehicleComfort:
 
 @parameters
 class ComfortVehicleParams(VehicleParams):
-    """Parameters of the comfort vehicle block: the vehicle's and its comfort sub-systems."""
+    """Parameters of the comfort vehicle block: the vehicle's and its comfort sub-systems.
 
+    ``attach_points`` is a leaf here, an array (n, 3) (static metadata in
+    :class:`VehicleParams`): the variants of a comfort study move the CG (a powertrain or an
+    occupant merged rigidly or not), so their attachment points differ, and they still batch in
+    one compiled model."""
+
+    attach_points: Any = param(
+        "m",
+        "attachment points of sub-systems (n, 3) in chassis axes relative to the CG (one row per "
+        "label of vehicle_block(attach=...); a leaf: variants batch)",
+        empty_ok=True,
+    )
     comfort: VehicleComfort = param("", "corner comfort sub-systems")
+
+    def _validate(self) -> None:
+        pts = np.asarray(self.attach_points)
+        if not (pts.size == 0 or (pts.ndim == 2 and pts.shape[1] == 3)):
+            self._fail("attach_points", "an array (n, 3) of (x, y, z) points", pts)
 
 
 def midsize_comfort(

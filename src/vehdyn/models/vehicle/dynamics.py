@@ -209,7 +209,8 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     # --- comfort engineer: comfort states (vehicle_block(comfort=True), .comfort); the
     # bushings move the wheel centre at v_M + x_B' e_x (the tire's slip sees it)
     comfort = hasattr(x, "strut")
-    v_wc = _comfort.wheel_centre_velocity(x, p.comfort, v_M) if comfort else v_M
+    pc: Any = getattr(p, "comfort", None)  # ComfortVehicleParams.comfort when comfort
+    v_wc = _comfort.wheel_centre_velocity(x, pc, v_M) if comfort else v_M
     v_M_E = _rows(v_wc, A)
     E = _mm(A, R)  # carrier axes in earth frame (columns)
     w_E = _rows(w_c, A)
@@ -280,7 +281,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         - jnp.sum(u.M_drive[:, None] * e_y, axis=0)
     )
     if comfort:  # --- comfort engineer: the powertrain on mounts takes the drive reaction
-        dT_c, M_react = _comfort.drive_reaction(p.comfort, u.M_drive, e_y)
+        dT_c, M_react = _comfort.drive_reaction(pc, u.M_drive, e_y)
         T_c = T_c + dT_c
 
     # Jourdain/Kane: chassis (base) and four carriers, velocities in chassis axes
@@ -289,7 +290,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     a_rem_u = _cross(w_b, k["v_rel"]) + k["a_rel"] + _cross(w_b, v_M)
     al_rem_u = k["al_rel"] + _cross(w_b, w_c)
     if comfort:  # --- comfort engineer: the body sees the bushing force (.comfort)
-        F_u = F_u + _comfort.carrier_force_correction(x, p.comfort, F_t, g_b, a_rem_u, w_b)
+        F_u = F_u + _comfort.carrier_force_correction(x, pc, F_t, g_b, a_rem_u, w_b)
     M, Q = assemble_floating_base(
         base_mass=ch.m, base_inertia=jnp.asarray(ch.Theta), base_force=F_c, base_torque=T_c,
         base_a_rem=_cross(w_b, v_b), base_alpha_rem=jnp.zeros(3), base_omega=w_b,
@@ -298,7 +299,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     )  # fmt: skip
     if comfort:  # --- comfort engineer: carriers' longitudinal mass on the bushing speeds
         J_x = _comfort.longitudinal_rows(p_i, k["D"])
-        M = _comfort.mass_correction(M, p.comfort, J_x)
+        M = _comfort.mass_correction(M, pc, J_x)
 
     # suspension force elements (generalised forces on the travels)
     spring = per_corner(d.front.spring, d.rear.spring)
@@ -314,7 +315,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     F_stop = type(bump).force(bump, u_s) - type(rebound).force(rebound, -u_s)
     F_damp = type(damper).force(damper, 0.0, -k["damper_rate"])
     if comfort:  # --- comfort engineer: damper with seal friction and elastic top mount
-        cc = _comfort.corner_comfort(p.comfort, damper)
+        cc = _comfort.corner_comfort(pc, damper)
         u_D = geo0.damper_length - geo.damper_length
         F_damp = cc.strut.force(u_D, -k["damper_rate"], x.strut)
     F_elem = F_spring + F_stop
@@ -347,7 +348,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     }
     if comfort:  # --- comfort engineer: bushing and strut states
         a_corner = jnp.sum(J_x * zdot[None, :], axis=1) + a_rem_u[:, 0]
-        dx.update(_comfort.rates(x, p.comfort, cc, u_D, -k["damper_rate"], F_t, g_b, a_corner))
+        dx.update(_comfort.rates(x, pc, cc, u_D, -k["damper_rate"], F_t, g_b, a_corner))
 
     # outputs
     v_ax = v_b[0]
@@ -380,7 +381,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
         "corner_xy": corners_E,
     }  # fmt: skip
     if comfort:  # --- comfort engineer
-        b = p.comfort.bushing
+        b = pc.bushing
         F_el = b.k_x * x.bushing_x + b.d_x * x.bushing_v
         out["F_bushing"] = b.on * F_el + (1.0 - b.on) * F_t[:, 0]
         out["M_react"] = M_react
@@ -403,7 +404,7 @@ def evaluate(t: Any, x: Any, u: Any, p: VehicleParams, attach_points: Any) -> di
     energy = {"E": E_kin + E_grav + E_spring, "P_tire": P_tire, "P_damper": P_damper}
     if comfort:  # --- comfort engineer: carriers, bushings and struts (.comfort.energy)
         Jz = jnp.sum(J_x * zv[None, :], axis=1)  # E_kin above used the reduced M
-        ec = _comfort.energy(x, p.comfort, cc, v_M, Jz, A, g, u_D, -k["damper_rate"], F_damp)
+        ec = _comfort.energy(x, pc, cc, v_M, Jz, A, g, u_D, -k["damper_rate"], F_damp)
         energy = {
             "E": energy["E"] + ec["E"], "P_tire": P_tire, "P_damper": ec["P_in"],
             "P_diss_strut": ec["P_diss_strut"],
