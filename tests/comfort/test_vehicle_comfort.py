@@ -47,7 +47,9 @@ def _vp(bump: float = 0.03, data: veh.VehicleData = DATA) -> veh.VehicleParams:
     return veh.vehicle_params(data, road=Bump(x0=6.0, length=0.4, bump_height=bump, mu=1.0))
 
 
-pytestmark = pytest.mark.slow  # two compiled 3-D vehicles: ~2 min (4 min on a loaded machine)
+# two compiled 3-D vehicles: ~4 min of CPU (90 s for the first test alone on an idle machine):
+# too long for the 10-minute suite; run with pytest -m manual
+pytestmark = pytest.mark.manual
 
 
 @pytest.fixture(scope="module")

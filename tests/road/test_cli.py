@@ -143,11 +143,14 @@ def test_cli_errors(tmp_path, monkeypatch, capsys, argv, message):
 
 
 def test_chapter6_reproduction(tmp_path, monkeypatch):
-    from vehdyn.textbook import ch6_handling, run_chapter
+    from vehdyn.textbook import ch6_axles, ch6_coach, ch6_handling, run_chapter
 
-    # the random road of 6.1.3.1 only: the 3-D handling runs of 6.1 (minutes of vehicle
-    # compiles) are checked by tests/textbook/test_ch6_handling.py (manual)
+    # the random road of 6.1.3.1 only: the 3-D handling runs of 6.1-6.3 (minutes of vehicle
+    # compiles) are checked by tests/textbook/test_ch6_handling.py and test_ch6_coach_axles.py
+    # (manual; stand-in runs in the suite)
     monkeypatch.setattr(ch6_handling, "reproduce", lambda rep: None)
+    monkeypatch.setattr(ch6_axles, "reproduce", lambda rep: None)
+    monkeypatch.setattr(ch6_coach, "reproduce", lambda rep: None)
     rep = run_chapter(6, tmp_path)
     rows = {r["item"]: r for r in rep.rows}
     assert float(rows["ISO class C: Gd(n0)"]["computed"]) == pytest.approx(256e-6)

@@ -119,7 +119,10 @@ class LateralDriverParams(ParamsBase):
     )  # fmt: skip
     ff_time: float = param("s", "preview time T_ff of the curvature anticipation at v = 0", ge=0)
     ff_time_v: float = param(
-        "s^2/m", "rise of the anticipation time with the speed, T_ff = ff_time + ff_time_v v", ge=0
+        "s^2/m",
+        "rise of the anticipation time with the speed, T_ff = ff_time + ff_time_v v",
+        ge=0,
+        plausible=(0.0, 0.1),  # 0.1 s^2/m: T_ff = 3 s at 30 m/s, beyond any driver's preview
     )
     e_dead: float = param("m", "dead band on the preview offsets (0: none)", ge=0)
     tau_delay: float = param("s", "driver dead time (first-order Pade)", gt=0)

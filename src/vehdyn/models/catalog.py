@@ -31,12 +31,12 @@ CATALOG: dict[str, ModelInfo] = {
     ),
     "pitch_plane": ModelInfo(
         "vehdyn.models.pitch_plane",
-        16,
+        18,
         "planar 7-DOF pitch model of section 3.4 (5 bodies, partial velocities, TMeasy)",
     ),
     "pitch_plane_abs": ModelInfo(
         "vehdyn.control.abs",
-        23,
+        25,
         "planar pitch model with brake hydraulics and the ABS of section 3.3.5",
     ),
     "quarter_car": ModelInfo(

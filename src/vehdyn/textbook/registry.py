@@ -14,7 +14,6 @@ from types import ModuleType
 from typing import Any
 
 from vehdyn.core.errors import ConfigError
-from vehdyn.core.params import check_choice
 
 __all__ = [
     "COLUMNS",
@@ -75,6 +74,8 @@ class Reproduction:
         run), ``"input"`` (an echoed given value), ``"identity"`` (true by construction),
         ``"derived"`` (arithmetic on given numbers).  Only ``computed`` rows are reproductions.
         """
+        from vehdyn.core.params import check_choice  # here: `vehdyn list` must not import JAX
+
         check_choice(f"reproduction row {item!r}: kind", kind, tuple(KINDS), error=ConfigError)
         self.rows.append(
             {
