@@ -179,7 +179,8 @@ def run(quick: bool) -> list[dict[str, Any]]:
     xa = cabs.initial_state(pa, 30.0, equilibrium(pp))
 
     def abs_run() -> Any:
-        return simulate(cabs.MODEL, pa, xa, {"M_B": 2000.0}, t_end=10.0, dt=1e-3, save_every=100).x
+        u = {"M_B": 2000.0, "vehicle.M_A1": 0.0, "vehicle.M_A2": 0.0}  # braking, no drive torque
+        return simulate(cabs.MODEL, pa, xa, u, t_end=10.0, dt=1e-3, save_every=100).x
 
     compile_time(abs_run)
     rows.append(
